@@ -8,6 +8,7 @@ parts:
       - file: book/scoreboard
   - caption: The papers
     chapters:
+      - file: notebooks/03-cracked-rotor
       - file: notebooks/02-collector-heat-pump
       - file: notebooks/04-lattice-gear-vibration
       - file: notebooks/05-spot-weld-gage-rr

@@ -76,3 +76,28 @@ def test_order_spectrum_divides_by_the_running_speed():
     assert near(1.0) == pytest.approx(1.0, rel=0.05) and near(3.7) == pytest.approx(0.5, rel=0.1)
     with pytest.raises(ValueError, match="rotation frequency"):
         hht.order_spectrum(hs, 0.0, np.arange(0.05, 4.5, 0.1))
+
+
+def test_order_track_reads_each_order_of_a_run_up():
+    """A run-up 2 -> 20 Hz carrying 1.0 at order 1 and 0.2 at order 2: each is recovered, the other is rejected."""
+    t = np.arange(int(10 * FS)) / FS
+    phi = 2 * np.pi * (2.0 * t + 0.9 * t ** 2)
+    x = np.cos(phi) + 0.2 * np.cos(2 * phi + 0.3)
+    inner = slice(3000, -3000)  # away from the filter's end transients
+    a1 = hht.order_track(x, FS, phi, 1.0, 1.0)
+    a2 = hht.order_track(x, FS, phi, 2.0, 1.0)
+    a3 = hht.order_track(x, FS, phi, 3.0, 1.0)
+    assert np.allclose(a1[inner], 1.0, atol=0.01) and np.allclose(a2[inner], 0.2, atol=0.01)
+    assert a3[inner].max() < 0.01
+    with pytest.raises(ValueError, match="rotation_angle"):
+        hht.order_track(x, FS, phi[:-1], 1.0, 0.5)
+
+
+def test_wavelet_order_spectrum_reads_order_amplitudes_of_a_run_up():
+    t = np.arange(int(10 * FS)) / FS
+    f_rot = 5.0 + 1.0 * t
+    phi = 2 * np.pi * (5.0 * t + 0.5 * t ** 2)
+    x = np.cos(phi) + 0.3 * np.cos(2 * phi)
+    w = hht.wavelet_order_spectrum(x, FS, f_rot, [0.5, 1.0, 1.5, 2.0])
+    assert w[1] == pytest.approx(1.0, rel=0.05) and w[3] == pytest.approx(0.3, rel=0.1)
+    assert w[0] < 0.1 and w[2] < 0.2

@@ -114,3 +114,21 @@ def test_critical_speed_of_a_midspan_disc():
     m = 7850 * math.pi * 0.1 ** 2 / 4 * 0.02
     assert f == pytest.approx(math.sqrt(k / m) / (2 * math.pi))
     assert rt.simply_supported_critical_speed(d, length, 0.1, 0.02, e, disc_position=0.1) > f  # stiffer off-centre
+
+
+def test_static_deflection_balances_gravity():
+    linear = rt.Rotor(beta0=0.0, eps_c=0.0, eps_s=0.0)
+    assert rt.static_deflection(linear) == pytest.approx((1.0, 0.0))  # delta = m g / k is the length unit
+    r = rt.Rotor(alpha=0.0, unbalance=0.0)
+    x0, y0 = rt.static_deflection(r)
+    assert y0 < 0  # eps_s x^2 pushes the shaft towards -y
+    resp = rt.simulate(r, 0.0, 0.0, 20.0, state0=[x0, y0, 0, 0])
+    assert np.max(np.abs(resp.x - x0)) < 1e-9 and np.max(np.abs(resp.y - y0)) < 1e-9  # at rest it stays there
+
+
+def test_opening_events_and_revolution_envelope():
+    p = np.array([0, 0.1, 0.2, 0, 0, 0.3, 0, 0.1])
+    assert list(rt.opening_events(p)) == [1, 5, 7]
+    resp = rt.simulate(rt.Rotor(), 1.0, 0.0, 20 * math.pi, step=0.01, sample_every=1)
+    t0, peaks = rt.revolution_envelope(resp, resp.x)
+    assert t0.size == 9 and np.all(np.diff(t0) == pytest.approx(2 * math.pi, abs=0.02))  # one per revolution

@@ -151,3 +151,73 @@ def order_spectrum(hs: HilbertSpectrum, rotation_hz, order_edges, normalize: str
         raise ValueError("the rotation frequency must be positive")
     orders = HilbertSpectrum(hs.t, hs.amplitude, hs.frequency / rot[None, :])
     return marginal_spectrum(orders, order_edges, normalize)
+
+
+def order_track(x, fs: float, rotation_angle, order: float, bandwidth: float) -> np.ndarray:
+    """Amplitude of the ``order``-th multiple of the running speed in ``x`` by complex demodulation.
+
+    ``x`` is multiplied by ``exp(-j order Phi(t))`` (``rotation_angle`` = Phi [rad] at each
+    sample) and low-passed with a zero-phase 4th-order Butterworth filter of cut-off
+    ``bandwidth`` [Hz]; twice the modulus is the amplitude of the component
+    ``A(t) cos(order Phi + psi(t))``. The filter must be narrower than the spacing of the
+    orders to be separated (half an order times the lowest running speed) and wider than
+    the rate at which the amplitude changes: a fast run-up through a sharp resonance cannot
+    satisfy both. Written by hand (the demodulation is a one-liner around scipy's filter);
+    it is the cross-check of the HHMS order spectrum, not the paper's method.
+    """
+    x = _signal(x)
+    fs = _rate(fs)
+    phi = np.asarray(rotation_angle, dtype=float)
+    if phi.shape != x.shape:
+        raise ValueError(f"rotation_angle must have the signal's shape {x.shape}, got {phi.shape}")
+    if not order > 0:
+        raise ValueError(f"order must be positive, got {order!r}")
+    if not 0 < bandwidth < fs / 2:
+        raise ValueError(f"bandwidth must lie in (0, fs/2), got {bandwidth!r}")
+    sos = ss.butter(4, bandwidth, fs=fs, output="sos")
+    d = x * np.exp(-1j * order * phi)
+    return 2 * np.abs(ss.sosfiltfilt(sos, d.real) + 1j * ss.sosfiltfilt(sos, d.imag))
+
+
+def wavelet_order_spectrum(x, fs: float, rotation_hz, orders, wavelet: str = "cmor1.5-1.0", trim: float = 0.1,
+                           n_freqs: int = 160) -> np.ndarray:
+    """The wavelet spectrum on an order axis, the counterpart of :func:`order_spectrum`:
+    the CWT modulus (normalised as in :func:`wavelet_spectrum`, so a steady tone of
+    amplitude A reads about A) is read at ``order * rotation_hz(t)`` at every time and
+    averaged over the record (``trim`` share dropped at each end). ``rotation_hz`` is the
+    running speed [Hz] at each sample; the CWT is computed on ``n_freqs`` log-spaced
+    frequencies covering every order at every speed and interpolated in log frequency."""
+    import pywt
+
+    x = _signal(x)
+    fs = _rate(fs)
+    rot = np.broadcast_to(np.asarray(rotation_hz, dtype=float), x.shape)
+    orders = np.atleast_1d(np.asarray(orders, dtype=float))
+    if np.any(rot <= 0):
+        raise ValueError("the rotation frequency must be positive")
+    if np.any(orders <= 0):
+        raise ValueError("orders must be positive")
+    if not 0 <= trim < 0.5:
+        raise ValueError("trim must lie in [0, 0.5)")
+    n = x.size
+    k = int(trim * n)
+    keep = slice(k, n - k)
+    f_lo, f_hi = orders.min() * rot[keep].min(), orders.max() * rot[keep].max()
+    if f_hi >= fs / 2:
+        raise ValueError("the highest order at the highest speed must lie below fs/2")
+    freqs = np.geomspace(f_lo, f_hi, n_freqs)
+    scales = pywt.central_frequency(wavelet) * fs / freqs
+    coef, _ = pywt.cwt(x, scales, wavelet, sampling_period=1.0 / fs)
+    t = np.arange(n) / fs
+    gain = np.empty(freqs.size)
+    for i, (f, s) in enumerate(zip(freqs, scales, strict=True)):
+        unit, _ = pywt.cwt(np.cos(2 * np.pi * f * t), [s], wavelet, sampling_period=1.0 / fs)
+        gain[i] = np.abs(unit[0, keep]).mean()
+    mod = np.abs(coef[:, keep]) / gain[:, None]
+    # fractional index of order * speed in the log-frequency grid, then linear interpolation
+    pos = np.log(orders[:, None] * rot[None, keep] / f_lo) / np.log(f_hi / f_lo) * (n_freqs - 1)
+    i0 = np.clip(np.floor(pos).astype(int), 0, n_freqs - 2)
+    w = np.clip(pos - i0, 0.0, 1.0)
+    cols = np.arange(mod.shape[1])[None, :]
+    values = (1 - w) * mod[i0, cols] + w * mod[i0 + 1, cols]
+    return values.mean(axis=1)

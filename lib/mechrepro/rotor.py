@@ -325,6 +325,23 @@ def simulate(rotor: Rotor, omega0: float, lam: float, t_end: float, *, phi0: flo
     return Response(t, x, y, omega0 + lam * t, rot, rot + rotor.beta - np.arctan2(y, x))
 
 
+def static_deflection(rotor: Rotor) -> tuple[float, float]:
+    """Static position ``(x, y)`` of the uncracked nonlinear rotor under gravity (dimensionless):
+    the root of ``x + N_x = gravity, y + N_y = 0`` (Eq. 4 at rest with ``k = 1``). The
+    asymmetric term ``eps_s`` pushes it sideways: ``N_y(x, 0) = eps_s x^2``. It is the natural
+    starting state of a run-up from rest."""
+    from scipy.optimize import root
+
+    def balance(s):
+        nx, ny = nonlinear_forces(s[0], s[1], rotor.beta0, rotor.eps_c, rotor.eps_s)
+        return [s[0] + float(nx) - rotor.gravity, s[1] + float(ny)]
+
+    sol = root(balance, [rotor.gravity, 0.0], tol=1e-13)
+    if np.max(np.abs(balance(sol.x))) > 1e-10:  # judged by the residual (the solver may stall at 1e-16)
+        raise ValueError(f"no static equilibrium found near the linear deflection: {sol.message}")
+    return float(sol.x[0]), float(sol.x[1])
+
+
 def opening_degree(response: Response, crack_depth: float, length: float) -> np.ndarray:
     """Crack opening and closing degree, Eqs. (5)-(6): ``p = tau cos(phi)`` with
     ``tau = 4 a R / sqrt(l^2 + 4 R^2)`` and ``R = sqrt(x^2 + y^2)`` while the crack faces the
@@ -355,3 +372,23 @@ def simply_supported_critical_speed(shaft_diameter: float, shaft_length: float, 
     k = 3 * modulus * i * shaft_length / (a * a * b * b)
     m = density * math.pi * disc_diameter ** 2 / 4 * disc_thickness
     return math.sqrt(k / m) / (2 * math.pi)
+
+
+def opening_events(p) -> np.ndarray:
+    """Indices at which the crack starts to open: ``p`` (Eq. 6) rises from 0 to a positive value."""
+    p = np.asarray(p, dtype=float)
+    return np.flatnonzero((p[1:] > 0) & (p[:-1] <= 0)) + 1
+
+
+def revolution_envelope(response: Response, values) -> tuple[np.ndarray, np.ndarray]:
+    """The largest of ``values`` within each complete revolution of the rotor: the time at the
+    start of each revolution and that maximum (the envelope a plot of p(t) shows)."""
+    v = np.asarray(values, dtype=float)
+    if v.shape != response.t.shape:
+        raise ValueError("values must be sampled on the response's times")
+    turn = np.floor((response.rotation - response.rotation[0]) / (2 * math.pi)).astype(int)
+    bounds = np.concatenate([[0], np.flatnonzero(np.diff(turn)) + 1])  # first sample of each revolution
+    if bounds.size < 2:
+        raise ValueError("the response covers less than one complete revolution")
+    peaks = np.maximum.reduceat(v, bounds)[:-1]  # the last revolution is incomplete
+    return response.t[bounds[:-1]], peaks
