@@ -8,8 +8,9 @@ parts:
       - file: book/scoreboard
   - caption: The papers
     chapters:
-      - file: notebooks/03-cracked-rotor
+      - file: notebooks/01-hydraulic-force-control
       - file: notebooks/02-collector-heat-pump
+      - file: notebooks/03-cracked-rotor
       - file: notebooks/04-lattice-gear-vibration
       - file: notebooks/05-spot-weld-gage-rr
       - file: notebooks/06-four-valve-air-engine
