@@ -132,3 +132,15 @@ def test_opening_events_and_revolution_envelope():
     resp = rt.simulate(rt.Rotor(), 1.0, 0.0, 20 * math.pi, step=0.01, sample_every=1)
     t0, peaks = rt.revolution_envelope(resp, resp.x)
     assert t0.size == 9 and np.all(np.diff(t0) == pytest.approx(2 * math.pi, abs=0.02))  # one per revolution
+
+
+def test_claimed_opening_degree_maximum_converges():
+    """Fig. 6's claimed quantity, the largest R cos(phi) of a run-up, moves far less than its printed
+    precision (half a unit of 0.016 relative to 0.027, about 2 %) when the step is halved."""
+    r = rt.Rotor()
+    x0, y0 = rt.static_deflection(r)
+    peaks = []
+    for step in (0.01, 0.005):
+        resp = rt.simulate(r, 0.0, 0.1, 100.0, step=step, sample_every=int(round(0.01 / step)), state0=[x0, y0, 0, 0])
+        peaks.append(rt.opening_degree(resp, 1.0, 1e9).max())
+    assert abs(peaks[1] / peaks[0] - 1) < 1e-6
