@@ -89,6 +89,9 @@ def test_page_works_offline(server, browser, page_path):
     maths = page.evaluate(
         "() => Array.from(document.querySelectorAll('.math')).map(e => e.querySelector('mjx-container') !== null)")
     title = page.title()
+    # prose outside code cells: a glue role that failed to render shows up as literal "{glue"
+    prose = page.evaluate("() => Array.from(document.querySelectorAll('article p, article li, figcaption'))"
+                          ".map(e => e.innerText).join('\\n')")
     SHOTS.mkdir(parents=True, exist_ok=True)
     page.screenshot(path=str(SHOTS / (page_path.replace("/", "__").removesuffix(".html") + ".png")), full_page=True)
     context.close()
@@ -97,6 +100,8 @@ def test_page_works_offline(server, browser, page_path):
     assert not errors, f"{page_path}: console errors: {errors}"
     assert not broken, f"{page_path}: images that did not load: {broken}"
     assert all(maths), f"{page_path}: {maths.count(False)} of {len(maths)} math elements not typeset"
+    at = prose.find("{glue")
+    assert at < 0, f"{page_path}: a glued value was not substituted: {prose[max(at - 60, 0):at + 100]!r}"
     assert "reproduced" in title, f"{page_path}: unexpected title {title!r}"
     if page_path.startswith("notebooks/"):
         assert images, f"{page_path}: a paper's page shows its figures"
