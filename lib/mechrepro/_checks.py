@@ -5,6 +5,22 @@ from __future__ import annotations
 import numpy as np
 
 
+def finite(name: str, value) -> np.ndarray:
+    """``value`` as a float array, or ValueError unless every element is finite."""
+    x = np.asarray(value, dtype=float)
+    if not np.all(np.isfinite(x)):
+        raise ValueError(f"{name} must be finite, got {value!r}")
+    return x
+
+
+def nonnegative(name: str, value) -> np.ndarray:
+    """``value`` as a float array, or ValueError unless every element is finite and >= 0."""
+    x = finite(name, value)
+    if np.any(x < 0):
+        raise ValueError(f"{name} must be non-negative, got {value!r}")
+    return x
+
+
 def positive(name: str, value) -> np.ndarray:
     """``value`` as a float array, or ValueError unless every element is finite and positive."""
     x = np.asarray(value, dtype=float)

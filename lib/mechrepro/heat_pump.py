@@ -36,19 +36,13 @@ from __future__ import annotations
 
 import numpy as np
 
+from ._checks import finite as _array
 from ._checks import scalar_or_array as _result
 
 #: 0 °C in kelvin.
 ZERO_CELSIUS = 273.15
 #: kJ in one kWh.
 KJ_PER_KWH = 3600.0
-
-
-def _array(name: str, value) -> np.ndarray:
-    x = np.asarray(value, dtype=float)
-    if not np.all(np.isfinite(x)):
-        raise ValueError(f"{name} must be finite, got {value!r}")
-    return x
 
 
 def _positive(name: str, value, unit: str) -> np.ndarray:

@@ -80,25 +80,11 @@ import control
 import numpy as np
 from scipy.integrate import solve_ivp
 
+from ._checks import finite as _finite
+from ._checks import nonnegative as _nonnegative
 from ._checks import positive, scalar_or_array
 
-_REF = "Ledezma Perez et al. (2018)"
-
 # ----------------------------------------------------------------------------- checks
-
-
-def _finite(name: str, value) -> np.ndarray:
-    x = np.asarray(value, dtype=float)
-    if not np.all(np.isfinite(x)):
-        raise ValueError(f"{name} must be finite, got {value!r}")
-    return x
-
-
-def _nonnegative(name: str, value) -> np.ndarray:
-    x = _finite(name, value)
-    if np.any(x < 0):
-        raise ValueError(f"{name} must be non-negative, got {value!r}")
-    return x
 
 
 def _supply(p_s, p_t) -> tuple[np.ndarray, np.ndarray]:
