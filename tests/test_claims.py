@@ -193,3 +193,11 @@ def test_verdict_counts_calibration_targets_apart(tmp_path):
     c = _checked(tmp_path, "a,q,3.6,kW,Fig. 5,,reproduce,Calibration target: fitted.\n"
                            "b,q,1.25,-,Table 1,,reproduce,\n", {"a": 3.6, "b": 1.25})
     assert "(1 of them calibration targets, reproduced by construction)" in c.verdict()
+
+
+def test_published_value_is_the_printed_number(tmp_path):
+    c = Claims("99-test", write(tmp_path, CSV))
+    assert c.published("num") == "29.91" and c.published_value("num") == pytest.approx(29.91)
+    assert c.published_value("gone") == 3.0  # an unavailable claim still has its printed number
+    with pytest.raises(ValueError):
+        c.published_value("flag")  # a predicate is not a number

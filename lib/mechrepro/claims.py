@@ -338,6 +338,11 @@ class Claims:
         """The printed text of a claim (for captions that compare, never for computing)."""
         return self[cid].published
 
+    def published_value(self, cid: str) -> float:
+        """The printed number of a claim as a float (``2.24×10^6`` -> 2.24e6): an input of a
+        later step, or a reference in prose; never a result to echo back."""
+        return parse_printed(self[cid].published).value
+
     def check(self, cid: str, value, input_bound: float | None = None) -> Claim:
         """Record the recomputed ``value`` of claim ``cid`` and return the claim.
 
