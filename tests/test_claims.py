@@ -335,3 +335,27 @@ def test_one_contradiction_counts_once(tmp_path):
     assert "<strong>2</strong> contradictions in the paper&#x27;s own numbers (1 distinct finding)" in c.verdict()
     with pytest.raises(ClaimsError, match="'Same finding as z', which is not another claim"):
         load_claims(write(tmp_path, "a,q,1,-,T,,printed,discrepancy,Same finding as z.\n"))
+
+
+def test_print_readings_truncate_at_any_magnitude(tmp_path):
+    c = Claims("99-test", write(tmp_path, "small,a,6.42×10^-13,m,T,,printed,reproduce,\n"
+                                           "big,b,2937,N,T,,printed,reproduce,\n"
+                                           "neg,c,-11.6,1/s,T,,printed,reproduce,\n"))
+    assert c.print_readings("small", 6.4276e-13)["truncated (print convention)"] == pytest.approx(6.42e-13, rel=1e-12)
+    assert c.print_readings("big", 2937.9)["truncated (print convention)"] == 2937.0
+    assert c.print_readings("neg", -11.68)["truncated (print convention)"] == pytest.approx(-11.6)  # toward zero
+    c.check("small", 6.4276e-13, readings=c.print_readings("small", 6.4276e-13))
+    assert c["small"].status == "reproduced"
+    assert c.printed_interval("small") == pytest.approx([6.415e-13, 6.425e-13])
+    assert c.printed_interval("big", 0, 2) == pytest.approx([2937.0, 2938.0])
+
+
+def test_joint_witnesses_need_every_claim_at_the_same_sample(tmp_path):
+    from mechrepro.sweep import Uniform, sweep
+
+    c = Claims("99-test", write(tmp_path, "a,a,1.0,-,T,abs:0.2,reconstruction,reproduce,demo\n"
+                                           "b,b,-1.0,-,T,abs:0.2,reconstruction,reproduce,demo\n"))
+    # a = x and b = -x: each reachable somewhere in [-2, 2], never both at once
+    res = sweep(lambda x: {"a": x, "b": x}, [Uniform("x", -2, 2, "demo")], samples=64, processes=1)
+    assert len(c.joint_witnesses(res, {"a": "a"})) > 0 and len(c.joint_witnesses(res, {"b": "b"})) > 0
+    assert c.joint_witnesses(res, {"a": "a", "b": "b"}).empty

@@ -7,7 +7,7 @@ import pandas as pd
 import pytest
 from mechrepro import cracked_rotor as cr
 from mechrepro import rotor as rt
-from mechrepro.sweep import Choice, Uniform
+from mechrepro.sweep import Choice, Uniform, central_readings, deciding_inputs, sweep_plans
 
 LINEAR = rt.Rotor(alpha=0.0, beta0=0.0, eps_c=0.0, eps_s=0.0)
 
@@ -85,14 +85,14 @@ def test_sweep_plans_and_central_readings():
         {"sweep": "a", "name": "r", "kind": "reading", "low": "", "high": "", "central": "q", "log": "",
          "options": "p | q", "why": "demo"},
     ])
-    plan = cr.sweep_plans(table)["a"]
+    plan = sweep_plans(table)["a"]
     assert [type(i) for i in plan.inputs] == [Uniform, Uniform, Choice, Choice] and plan.readings == ("r",)
     assert plan.inputs[1].threshold and plan.inputs[1].log and plan.inputs[3].central == "q"
     assert list(plan.table()["kind"]) == ["input", "threshold", "choice", "reading"]
-    out = cr.central_readings(lambda x, t, m, r: {"v": (x, m, r)}, plan)
+    out = central_readings(lambda x, t, m, r: {"v": (x, m, r)}, plan)
     assert out == {"v": {"central": (1.0, "u", "q"), "r = p": (1.0, "u", "p")}}
     with pytest.raises(ValueError, match="kind"):
-        cr.sweep_plans(table.assign(kind="guess"))
+        sweep_plans(table.assign(kind="guess"))
 
 
 def test_track_summary_and_longest_stretch():
@@ -111,7 +111,7 @@ def test_deciding_inputs_finds_the_input_that_flips_a_predicate():
     from mechrepro.sweep import sweep
     res = sweep(_flip_demo, [Uniform("x", 0.0, 1.0, "decides"), Uniform("z", 0.0, 1.0, "irrelevant"),
                              Choice("c", ("a", "b"), "irrelevant")], samples=32, processes=1)
-    table = cr.deciding_inputs(res, "holds")
+    table = deciding_inputs(res, "holds")
     assert table["input"][0] == "x" and table["spread"][0] > 0.9 and table["spread"].iloc[-1] < 0.3
 
 

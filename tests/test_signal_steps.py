@@ -9,6 +9,7 @@ import numpy as np
 import pytest
 from mechrepro import signal as sg
 from mechrepro.signal import steps
+from mechrepro.sweep import within_threshold
 
 
 def test_reexported_from_signal():
@@ -114,7 +115,7 @@ def test_within_threshold_agrees_with_step_responses_agree():
     fast = g * control.tf([1.0], [0.01, 1.0])
     d = sg.max_step_difference(g, fast, t)
     for threshold in (0.5 * d, 2 * d):
-        assert sg.within_threshold([d], threshold=threshold) == sg.step_responses_agree(g, fast, t=t,
+        assert within_threshold([d], threshold=threshold) == sg.step_responses_agree(g, fast, t=t,
                                                                                         threshold=threshold)
     assert sg.step_responses_agree([g, g], [g, fast], t=t, threshold=2 * d)
     with pytest.raises(ValueError, match="pair"):

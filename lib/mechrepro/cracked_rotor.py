@@ -26,9 +26,10 @@ the paper leaves open, for :func:`mechrepro.sweep.sweep`:
 Each function returns a dict: one bool per statement (the predicate) and the
 numbers behind it. Thresholds that turn words into predicates ("present",
 "grows remarkably", "look alike") are arguments like any other unprinted
-input. :func:`sweep_plans` reads the declared ranges (and the reason for each)
-from a table; :func:`central_readings` evaluates a function under each
-reading of an ambiguous statement at the central choice of everything else.
+input. :func:`mechrepro.sweep.sweep_plans` reads the declared ranges (and the
+reason for each) from a table; :func:`mechrepro.sweep.central_readings`
+evaluates a function under each reading of an ambiguous statement at the
+central choice of everything else.
 
 Run-ups and spectra are cached in memory (:func:`functools.lru_cache`, keyed on
 the frozen parameter objects), so that a sweep of a threshold or a reading
@@ -42,7 +43,6 @@ angular frequencies in ``omega_n``, displacements in the static deflection
 from __future__ import annotations
 
 import math
-from collections.abc import Callable, Mapping
 from dataclasses import dataclass, replace
 from functools import lru_cache
 
@@ -53,11 +53,11 @@ from . import rotor as rt
 from .validation import nonnegative, positive
 
 __all__ = ["BAND_CENTRES", "BETA_READINGS", "ORDER_EDGES", "SIFTING", "WAVELET_GRID", "OpeningRecord", "RunUpSpectra",
-           "SpectrumAnalysis", "SweepPlan", "bearing_nonlinearity_effect", "bearing_records", "central_readings",
-           "check_swept", "crack_angle_effect", "crack_angle_profile", "crack_detection", "deciding_inputs",
+           "SpectrumAnalysis", "bearing_nonlinearity_effect", "bearing_records",
+           "crack_angle_effect", "crack_angle_profile", "crack_detection",
            "detection_cases", "detection_spectra", "detection_tracks", "longest_stretch_above", "opening_record",
            "order_tracks", "rate_records", "rig_covers_critical", "run_up_rate_effect", "run_up_spectra",
-           "sweep_plans", "track_summary"]
+           "track_summary"]
 
 #: bin edges of the spectra: orders 0.3 to 2.5 in bins of 0.05 (and the same numbers as angular frequencies
 #: in omega_n on the frequency axis)
@@ -1011,215 +1011,3 @@ def track_summary(tracks: dict, *, window: tuple = (0.3, 0.8)) -> dict:
     i = np.flatnonzero(inside)[np.argmax(two[inside])]
     return {"super_peak": float(two[i] / one.max()), "super_omega": float(w[i]),
             "main_over_super": float(one[i] / two[i]), "mean_ratio": float(two.mean() / one.mean())}
-
-
-def deciding_inputs(result, output: str):
-    """Which swept input decides an output: for each input, how far the output moves across it.
-
-    For a predicate, the share of samples where it holds in each third of each input's range
-    (or for each option of a choice); for a number, its mean there. The spread (largest less
-    smallest) ranks the inputs; thirds rather than halves catch a window in the middle of a
-    range. A first look, cheaper than Sobol indices (which need ``N (2 D + 2)`` runs), noisy
-    with few samples and blind to interactions.
-
-    Parameters
-    ----------
-    result : mechrepro.sweep.SweepResult
-    output : str
-
-    Returns
-    -------
-    pandas.DataFrame
-        Columns ``input``, ``spread``, ``detail`` (the values per third or option), largest
-        spread first.
-
-    Examples
-    --------
-    >>> from mechrepro.sweep import Uniform, sweep
-    >>> res = sweep(lambda x, z: {"big": x > 0.5}, [Uniform("x", 0, 1, "demo"), Uniform("z", 0, 1, "demo")],
-    ...             samples=32, processes=1)
-    >>> deciding_inputs(res, "big")["input"][0]
-    'x'
-    """
-    import pandas as pd
-
-    frame = result.frame
-    y = frame[output].astype(float)
-    rows = []
-    for i in result.inputs:
-        col = frame[i.name]
-        if hasattr(i, "options"):
-            groups = {str(o): y[col == o] for o in i.options}
-        else:
-            u = (np.log(col / i.low) / np.log(i.high / i.low)) if i.log else (col - i.low) / (i.high - i.low)
-            cuts = [i.value(np.array([q]))[0] for q in (1 / 3, 2 / 3)]
-            groups = {f"up to {cuts[0]:.3g}": y[u < 1 / 3], f"{cuts[0]:.3g} to {cuts[1]:.3g}": y[(u >= 1 / 3) & (u < 2 / 3)],
-                      f"from {cuts[1]:.3g}": y[u >= 2 / 3]}
-        means = {k: float(v.mean()) for k, v in groups.items() if len(v)}
-        if len(means) < 2:
-            continue
-        rows.append({"input": i.name, "spread": max(means.values()) - min(means.values()),
-                     "detail": ", ".join(f"{k}: {v:.3g}" for k, v in means.items())})
-    return pd.DataFrame(rows).sort_values("spread", ascending=False, ignore_index=True)
-
-
-@dataclass(frozen=True)
-class SweepPlan:
-    """The declared inputs of one sweep and which of them are readings of the paper's words.
-
-    Attributes
-    ----------
-    inputs : tuple
-        :class:`mechrepro.sweep.Uniform` and :class:`mechrepro.sweep.Choice` declarations.
-    readings : tuple of str
-        Names of the choices that are readings of an ambiguous statement (evaluated one by one
-        by :func:`central_readings`); the other choices are model variants.
-
-    Examples
-    --------
-    >>> from mechrepro.sweep import Choice, Uniform
-    >>> plan = SweepPlan((Uniform("x", 0, 2, "demo"), Choice("r", ("a", "b"), "demo")), ("r",))
-    >>> plan.central, list(plan.table()["kind"])
-    ({'x': 1.0, 'r': 'a'}, ['input', 'reading'])
-    """
-
-    inputs: tuple
-    readings: tuple
-
-    @property
-    def central(self) -> dict:
-        """Our central choice of every input: name -> value."""
-        return {i.name: i.central for i in self.inputs}
-
-    def table(self):
-        """The inputs as a pandas DataFrame: name, range or options, central, why."""
-        import pandas as pd
-
-        rows = []
-        for i in self.inputs:
-            if hasattr(i, "options"):
-                rng = " | ".join(map(str, i.options))
-            else:
-                rng = f"{i.low:g} to {i.high:g}" + (" (log)" if i.log else "")
-            kind = ("reading" if i.name in self.readings else "choice") if hasattr(i, "options") else (
-                "threshold" if i.threshold else "input")
-            rows.append({"input": i.name, "kind": kind, "range": rng, "central": i.central, "why": i.why})
-        return pd.DataFrame(rows)
-
-
-def sweep_plans(table) -> dict[str, SweepPlan]:
-    """Build the sweeps' input declarations from a table (one row per input).
-
-    Parameters
-    ----------
-    table : pandas.DataFrame
-        Columns ``sweep`` (the plan's name), ``name``, ``kind`` (``input``, ``threshold``,
-        ``choice`` or ``reading``), ``low``, ``high``, ``central``, ``log`` (true/false),
-        ``options`` (``|``-separated, for choices and readings) and ``why``.
-
-    Returns
-    -------
-    dict
-        Plan name -> :class:`SweepPlan`.
-
-    Examples
-    --------
-    >>> import pandas as pd
-    >>> t = pd.DataFrame([{"sweep": "s", "name": "x", "kind": "input", "low": 1, "high": 2, "central": "",
-    ...                    "log": "false", "options": "", "why": "a demo"},
-    ...                   {"sweep": "s", "name": "r", "kind": "reading", "low": "", "high": "", "central": "",
-    ...                    "log": "", "options": "a | b", "why": "two readings"}])
-    >>> plan = sweep_plans(t)["s"]
-    >>> [i.name for i in plan.inputs], plan.readings
-    (['x', 'r'], ('r',))
-    """
-    from .sweep import Choice, Uniform
-
-    plans: dict[str, tuple[list, list]] = {}
-    for n, row in enumerate(table.fillna("").to_dict("records"), start=1):
-        kind, name = str(row["kind"]).strip(), str(row["name"]).strip()
-        inputs, readings = plans.setdefault(str(row["sweep"]).strip(), ([], []))
-        central = str(row["central"]).strip()
-        if kind in ("choice", "reading"):
-            options = tuple(o.strip() for o in str(row["options"]).split("|"))
-            inputs.append(Choice(name, options, str(row["why"]), central=central or None))
-            if kind == "reading":
-                readings.append(name)
-        elif kind in ("input", "threshold"):
-            inputs.append(Uniform(name, float(row["low"]), float(row["high"]), str(row["why"]),
-                                  central=float(central) if central else None,
-                                  log=str(row["log"]).strip().lower() == "true", threshold=kind == "threshold"))
-        else:
-            raise ValueError(f"row {n} ({name!r}): kind must be input, threshold, choice or reading, got {kind!r}")
-    return {k: SweepPlan(tuple(v[0]), tuple(v[1])) for k, v in plans.items()}
-
-
-def check_swept(claims, result, mapping: Mapping, *, readings: Mapping | None = None, flip_points: int = 65) -> None:
-    """Record each statement of a sweep in a claims table: the central value, the robustness record and,
-    where the statement has readings, the value under each.
-
-    Parameters
-    ----------
-    claims : mechrepro.book.claims.Claims
-    result : mechrepro.sweep.SweepResult
-    mapping : mapping
-        Claim id -> output name of ``result``.
-    readings : mapping, optional, keyword-only
-        Output name -> ``{reading: value}`` (:func:`central_readings`); outputs without an entry
-        are checked without readings.
-    flip_points : int, keyword-only
-        Resolution of the threshold scan of each predicate
-        (:meth:`mechrepro.sweep.SweepResult.robustness`).
-
-    Returns
-    -------
-    None
-
-    Examples
-    --------
-    >>> from mechrepro.sweep import Uniform, sweep
-    >>> class Log:  # stands in for a Claims table
-    ...     def check(self, cid, value, **kw):
-    ...         print(cid, value, kw["robustness"].fraction)
-    >>> res = sweep(lambda x: {"pos": x > 0}, [Uniform("x", -1, 3, "demo")], samples=8, processes=1)
-    >>> check_swept(Log(), res, {"demo.claim": "pos"})
-    demo.claim True 0.7777777777777778
-    """
-    for cid, out in mapping.items():
-        claims.check(cid, result.central[out], robustness=result.robustness(out, flip_points=flip_points),
-                     readings=(readings or {}).get(out))
-
-
-def central_readings(func: Callable, plan: SweepPlan, *, fixed: Mapping | None = None) -> dict[str, dict]:
-    """Evaluate ``func`` at the central choice of every input, once per reading of each ambiguous statement.
-
-    Parameters
-    ----------
-    func : callable
-        The function swept (keyword arguments).
-    plan : SweepPlan
-    fixed : mapping, optional, keyword-only
-        Further keyword arguments (as given to :func:`mechrepro.sweep.sweep`).
-
-    Returns
-    -------
-    dict
-        Output name -> ``{reading label: value}``: first ``"central"``, then one label
-        ``"<name> = <option>"`` per non-central option of each reading, the other inputs central
-        (the ``readings=`` of :meth:`mechrepro.book.claims.Claims.check`).
-
-    Examples
-    --------
-    >>> from mechrepro.sweep import Choice
-    >>> plan = SweepPlan((Choice("axis", ("order", "frequency"), "demo"),), ("axis",))
-    >>> central_readings(lambda axis: {"v": axis == "frequency"}, plan)
-    {'v': {'central': False, 'axis = frequency': True}}
-    """
-    base = {i.name: i.central for i in plan.inputs} | dict(fixed or {})
-    runs = {"central": func(**base)}
-    for i in plan.inputs:
-        if i.name in plan.readings:
-            for option in i.options:
-                if option != i.central:
-                    runs[f"{i.name} = {option}"] = func(**(base | {i.name: option}))
-    return {out: {label: values[out] for label, values in runs.items()} for out in runs["central"]}

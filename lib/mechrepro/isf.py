@@ -355,16 +355,7 @@ class Frustum:
     name: str = ""
 
     def __post_init__(self):
-        _angle(self.wall_angle_deg)
-        for what, v in (("the height", self.height), ("the step down", self.step_down),
-                        ("the top radius", self.top_radius)):
-            positive(what, v)
-        layers = self.height / self.step_down
-        if abs(layers - round(layers)) > 1e-9 * max(1.0, layers):
-            raise ValueError(f"the height {self.height} mm is not a whole number of step downs of {self.step_down} mm")
-        if self.top_radius <= self.height / math.tan(math.radians(self.wall_angle_deg)):
-            raise ValueError(f"a {self.wall_angle_deg} degree cone of top radius {self.top_radius} mm closes "
-                             f"before the depth {self.height} mm")
+        toolpath.frustum_layers(self.wall_angle_deg, self.height, self.step_down, self.top_radius)
 
     @property
     def layers(self) -> int:

@@ -49,7 +49,8 @@ import numpy as np
 import pandas as pd
 from scipy.stats import qmc
 
-__all__ = ["SCHEDULER_ENV", "Choice", "SweepResult", "Uniform", "sweep"]
+__all__ = ["SCHEDULER_ENV", "Choice", "SweepPlan", "SweepResult", "Uniform", "central_readings", "deciding_inputs",
+           "sweep", "sweep_plans", "within_threshold"]
 
 #: the environment variable naming a Dask scheduler address (used when ``scheduler`` is not given)
 SCHEDULER_ENV = "MECHREPRO_SCHEDULER"
@@ -439,6 +440,201 @@ def sweep(func: Callable, inputs: Sequence[Uniform | Choice], *, samples: int = 
                 sobol[out] = pd.DataFrame({"S1": res["S1"], "ST": res["ST"]}, index=names)
     return SweepResult(frame=frame, central=central, inputs=inputs, outputs=outputs,
                        method="saltelli" if sensitivity else method, seed=seed, sobol=sobol, func=func, fixed=fixed)
+
+
+def deciding_inputs(result, output: str):
+    """Which swept input decides an output: for each input, how far the output moves across it.
+
+    For a predicate, the share of samples where it holds in each third of each input's range
+    (or for each option of a choice); for a number, its mean there. The spread (largest less
+    smallest) ranks the inputs; thirds rather than halves catch a window in the middle of a
+    range. A first look, cheaper than Sobol indices (which need ``N (2 D + 2)`` runs), noisy
+    with few samples and blind to interactions.
+
+    Parameters
+    ----------
+    result : mechrepro.sweep.SweepResult
+    output : str
+
+    Returns
+    -------
+    pandas.DataFrame
+        Columns ``input``, ``spread``, ``detail`` (the values per third or option), largest
+        spread first.
+
+    Examples
+    --------
+    >>> res = sweep(lambda x, z: {"big": x > 0.5}, [Uniform("x", 0, 1, "demo"), Uniform("z", 0, 1, "demo")],
+    ...             samples=32, processes=1)
+    >>> deciding_inputs(res, "big")["input"][0]
+    'x'
+    """
+    frame = result.frame
+    y = frame[output].astype(float)
+    rows = []
+    for i in result.inputs:
+        col = frame[i.name]
+        if hasattr(i, "options"):
+            groups = {str(o): y[col == o] for o in i.options}
+        else:
+            u = (np.log(col / i.low) / np.log(i.high / i.low)) if i.log else (col - i.low) / (i.high - i.low)
+            cuts = [i.value(np.array([q]))[0] for q in (1 / 3, 2 / 3)]
+            groups = {f"up to {cuts[0]:.3g}": y[u < 1 / 3], f"{cuts[0]:.3g} to {cuts[1]:.3g}": y[(u >= 1 / 3) & (u < 2 / 3)],
+                      f"from {cuts[1]:.3g}": y[u >= 2 / 3]}
+        means = {k: float(v.mean()) for k, v in groups.items() if len(v)}
+        if len(means) < 2:
+            continue
+        rows.append({"input": i.name, "spread": max(means.values()) - min(means.values()),
+                     "detail": ", ".join(f"{k}: {v:.3g}" for k, v in means.items())})
+    return pd.DataFrame(rows).sort_values("spread", ascending=False, ignore_index=True)
+
+
+@dataclass(frozen=True)
+class SweepPlan:
+    """The declared inputs of one sweep and which of them are readings of the paper's words.
+
+    Attributes
+    ----------
+    inputs : tuple
+        :class:`mechrepro.sweep.Uniform` and :class:`mechrepro.sweep.Choice` declarations.
+    readings : tuple of str
+        Names of the choices that are readings of an ambiguous statement (evaluated one by one
+        by :func:`central_readings`); the other choices are model variants.
+
+    Examples
+    --------
+    >>> plan = SweepPlan((Uniform("x", 0, 2, "demo"), Choice("r", ("a", "b"), "demo")), ("r",))
+    >>> plan.central, list(plan.table()["kind"])
+    ({'x': 1.0, 'r': 'a'}, ['input', 'reading'])
+    """
+
+    inputs: tuple
+    readings: tuple
+
+    @property
+    def central(self) -> dict:
+        """Our central choice of every input: name -> value."""
+        return {i.name: i.central for i in self.inputs}
+
+    def table(self):
+        """The inputs as a pandas DataFrame: name, range or options, central, why."""
+        rows = []
+        for i in self.inputs:
+            if hasattr(i, "options"):
+                rng = " | ".join(map(str, i.options))
+            else:
+                rng = f"{i.low:g} to {i.high:g}" + (" (log)" if i.log else "")
+            kind = ("reading" if i.name in self.readings else "choice") if hasattr(i, "options") else (
+                "threshold" if i.threshold else "input")
+            rows.append({"input": i.name, "kind": kind, "range": rng, "central": i.central, "why": i.why})
+        return pd.DataFrame(rows)
+
+
+def sweep_plans(table) -> dict[str, SweepPlan]:
+    """Build the sweeps' input declarations from a table (one row per input).
+
+    Parameters
+    ----------
+    table : pandas.DataFrame
+        Columns ``sweep`` (the plan's name), ``name``, ``kind`` (``input``, ``threshold``,
+        ``choice`` or ``reading``), ``low``, ``high``, ``central``, ``log`` (true/false),
+        ``options`` (``|``-separated, for choices and readings) and ``why``.
+
+    Returns
+    -------
+    dict
+        Plan name -> :class:`SweepPlan`.
+
+    Examples
+    --------
+    >>> import pandas as pd
+    >>> t = pd.DataFrame([{"sweep": "s", "name": "x", "kind": "input", "low": 1, "high": 2, "central": "",
+    ...                    "log": "false", "options": "", "why": "a demo"},
+    ...                   {"sweep": "s", "name": "r", "kind": "reading", "low": "", "high": "", "central": "",
+    ...                    "log": "", "options": "a | b", "why": "two readings"}])
+    >>> plan = sweep_plans(t)["s"]
+    >>> [i.name for i in plan.inputs], plan.readings
+    (['x', 'r'], ('r',))
+    """
+    plans: dict[str, tuple[list, list]] = {}
+    for n, row in enumerate(table.fillna("").to_dict("records"), start=1):
+        kind, name = str(row["kind"]).strip(), str(row["name"]).strip()
+        inputs, readings = plans.setdefault(str(row["sweep"]).strip(), ([], []))
+        central = str(row["central"]).strip()
+        if kind in ("choice", "reading"):
+            options = tuple(o.strip() for o in str(row["options"]).split("|"))
+            inputs.append(Choice(name, options, str(row["why"]), central=central or None))
+            if kind == "reading":
+                readings.append(name)
+        elif kind in ("input", "threshold"):
+            inputs.append(Uniform(name, float(row["low"]), float(row["high"]), str(row["why"]),
+                                  central=float(central) if central else None,
+                                  log=str(row["log"]).strip().lower() == "true", threshold=kind == "threshold"))
+        else:
+            raise ValueError(f"row {n} ({name!r}): kind must be input, threshold, choice or reading, got {kind!r}")
+    return {k: SweepPlan(tuple(v[0]), tuple(v[1])) for k, v in plans.items()}
+
+
+def central_readings(func: Callable, plan: SweepPlan, *, fixed: Mapping | None = None) -> dict[str, dict]:
+    """Evaluate ``func`` at the central choice of every input, once per reading of each ambiguous statement.
+
+    Parameters
+    ----------
+    func : callable
+        The function swept (keyword arguments).
+    plan : SweepPlan
+    fixed : mapping, optional, keyword-only
+        Further keyword arguments (as given to :func:`mechrepro.sweep.sweep`).
+
+    Returns
+    -------
+    dict
+        Output name -> ``{reading label: value}``: first ``"central"``, then one label
+        ``"<name> = <option>"`` per non-central option of each reading, the other inputs central
+        (the ``readings=`` of :meth:`mechrepro.book.claims.Claims.check`).
+
+    Examples
+    --------
+    >>> plan = SweepPlan((Choice("axis", ("order", "frequency"), "demo"),), ("axis",))
+    >>> central_readings(lambda axis: {"v": axis == "frequency"}, plan)
+    {'v': {'central': False, 'axis = frequency': True}}
+    """
+    base = {i.name: i.central for i in plan.inputs} | dict(fixed or {})
+    runs = {"central": func(**base)}
+    for i in plan.inputs:
+        if i.name in plan.readings:
+            for option in i.options:
+                if option != i.central:
+                    runs[f"{i.name} = {option}"] = func(**(base | {i.name: option}))
+    return {out: {label: values[out] for label, values in runs.items()} for out in runs["central"]}
+
+
+def within_threshold(values, *, threshold: float) -> bool:
+    """Whether every value is below ``threshold``: a predicate for sweeps over a threshold alone.
+
+    When only a threshold is swept, compute the measured quantities once and
+    sweep ``functools.partial(within_threshold, values)`` over the threshold.
+
+    Parameters
+    ----------
+    values : float or array_like
+        Measured quantities (finite).
+    threshold : float
+        The limit (same unit).
+
+    Returns
+    -------
+    bool
+        ``max(values) < threshold``.
+
+    Examples
+    --------
+    >>> within_threshold([0.26, 0.05], threshold=0.1), within_threshold(0.005, threshold=0.01)
+    (False, True)
+    """
+    from .validation import finite
+
+    return bool(np.max(finite("values", values)) < float(finite("threshold", threshold)))
 
 
 def _py(v):

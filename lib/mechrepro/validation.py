@@ -5,7 +5,7 @@ from __future__ import annotations
 
 import numpy as np
 
-__all__ = ["finite", "nonnegative", "positive", "scalar_or_array"]
+__all__ = ["check_fields", "finite", "nonnegative", "positive", "scalar_or_array"]
 
 
 def finite(name: str, value) -> np.ndarray:
@@ -35,3 +35,49 @@ def positive(name: str, value) -> np.ndarray:
 def scalar_or_array(x: np.ndarray):
     """A Python float for a 0-d result, the array otherwise."""
     return x.item() if np.ndim(x) == 0 else x
+
+
+def check_fields(obj, *, positive_fields=(), nonnegative_fields=(), finite_fields=()) -> None:
+    """Validate scalar fields of a frozen dataclass in place, storing them as ``float``.
+
+    Call it from ``__post_init__``: a wrong input then fails at construction with its name.
+
+    Parameters
+    ----------
+    obj : dataclass instance
+        The parameter object (frozen dataclasses are updated with ``object.__setattr__``).
+    positive_fields, nonnegative_fields, finite_fields : iterable of str
+        Field names that must be > 0, >= 0, or merely finite.
+
+    Raises
+    ------
+    ValueError
+        Naming the class and the field, e.g. ``Valve.k_vp must be positive and finite, got -1.0``;
+        also for a bool or a non-number.
+
+    Examples
+    --------
+    >>> from dataclasses import dataclass
+    >>> @dataclass(frozen=True)
+    ... class Spring:
+    ...     k: float
+    ...     def __post_init__(self):
+    ...         check_fields(self, positive_fields=("k",))
+    >>> Spring(2).k
+    2.0
+    >>> Spring(-1.0)
+    Traceback (most recent call last):
+    ...
+    ValueError: Spring.k must be positive and finite, got -1.0
+    """
+    cls = type(obj).__name__
+    for names, check in ((positive_fields, positive), (nonnegative_fields, nonnegative), (finite_fields, finite)):
+        for name in names:
+            value = getattr(obj, name)
+            if isinstance(value, bool):
+                raise ValueError(f"{cls}.{name} must be a number, got {value!r}")
+            try:
+                number = float(value)
+            except (TypeError, ValueError):
+                raise ValueError(f"{cls}.{name} must be a number, got {value!r}") from None
+            object.__setattr__(obj, name, float(check(f"{cls}.{name}", number)))

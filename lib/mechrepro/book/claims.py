@@ -51,6 +51,7 @@ import csv
 import json
 import math
 import re
+from collections.abc import Mapping
 from dataclasses import dataclass, field
 from decimal import Decimal, InvalidOperation
 from pathlib import Path
@@ -577,6 +578,118 @@ class Claims:
         """The printed number of a claim as a float (``2.24×10^6`` -> 2.24e6): an input of a
         later step, or a reference in prose; never a result to echo back."""
         return parse_printed(self[cid].published).value
+
+    def half_unit(self, cid: str) -> float:
+        """Half a unit of the last printed digit of claim ``cid`` (the default tolerance):
+        0.005 for ``29.91``, 5000 for ``2.24×10^6``."""
+        return parse_printed(self[cid].published).half_unit
+
+    def print_readings(self, cid: str, value: float) -> dict[str, float]:
+        """The two common print conventions of a number, as ``readings=`` for :meth:`check`:
+        ``value`` rounded, or truncated to the printed digits of claim ``cid`` (DESIGN.md:
+        a value that matches only when truncated is reproduced, the note saying so).
+
+        Examples
+        --------
+        >>> import pathlib, tempfile
+        >>> f = pathlib.Path(tempfile.mkdtemp()) / "claims.csv"
+        >>> _ = f.write_text("id,quantity,published,unit,source,tolerance,basis,expect,note\\n"
+        ...                  "a,demo,6.42,,demo,,printed,reproduce,\\n")
+        >>> Claims("demo", f).print_readings("a", 6.4276)
+        {'rounded': 6.4276, 'truncated (print convention)': 6.42}
+        """
+        step = 2 * self.half_unit(cid)
+        truncated = math.trunc(value / step) * step
+        return {"rounded": value, "truncated (print convention)": float(f"{truncated:.12g}")}  # without float noise
+
+    def printed_interval(self, cid: str, low: float = -1.0, high: float = 1.0) -> np.ndarray:
+        """``[value + low h, value + high h]`` of claim ``cid``, ``h`` half a unit of its last printed digit:
+        the interval a printed number stands for (``low=0, high=2`` for a truncated one).
+
+        Examples
+        --------
+        >>> import pathlib, tempfile
+        >>> f = pathlib.Path(tempfile.mkdtemp()) / "claims.csv"
+        >>> _ = f.write_text("id,quantity,published,unit,source,tolerance,basis,expect,note\\n"
+        ...                  "a,demo,6.42,,demo,,printed,reproduce,\\n")
+        >>> Claims("demo", f).printed_interval("a").round(6).tolist()
+        [6.415, 6.425]
+        """
+        return self.published_value(cid) + np.array([low, high], dtype=float) * self.half_unit(cid)
+
+    def joint_witnesses(self, result, outputs: Mapping[str, str]):
+        """The samples of a sweep at which every named claim matches its printed value at once.
+
+        A joint-consistency check: two inconclusive rows may each be reachable inside the swept
+        ranges, yet only at incompatible values of the inputs. An empty frame says no sample
+        reproduces them together.
+
+        Parameters
+        ----------
+        result : mechrepro.sweep.SweepResult
+        outputs : mapping
+            Claim id -> the output of ``result`` that tests it.
+
+        Returns
+        -------
+        pandas.DataFrame
+            The rows of ``result.frame`` (inputs and outputs) where all claims match.
+
+        Examples
+        --------
+        >>> import pathlib, tempfile
+        >>> from mechrepro.sweep import Uniform, sweep
+        >>> f = pathlib.Path(tempfile.mkdtemp()) / "claims.csv"
+        >>> _ = f.write_text("id,quantity,published,unit,source,tolerance,basis,expect,note\\n"
+        ...                  "a,demo,1.0,,demo,abs:0.3,reconstruction,reproduce,demo\\n"
+        ...                  "b,demo,3.0,,demo,abs:0.3,reconstruction,reproduce,demo\\n")
+        >>> claims = Claims("demo", f)
+        >>> res = sweep(lambda x: {"a": x, "b": 3 * x}, [Uniform("x", 0, 2, "demo")], samples=64, processes=1)
+        >>> w = claims.joint_witnesses(res, {"a": "a", "b": "b"})
+        >>> bool(len(w) > 0 and w["x"].between(0.9, 1.1).all())
+        True
+        """
+        frame = result.frame
+        keep = np.ones(len(frame), dtype=bool)
+        for cid, out in outputs.items():
+            claim = self[cid]
+            keep &= np.array([bool(claim.matches(v)) for v in frame[out]], dtype=bool)
+        return frame[keep]
+
+    def check_swept(self, result, outputs: Mapping[str, str], *, readings: Mapping | None = None,
+                    flip_points: int = 65) -> None:
+        """Check claims with a sweep: each claim's central value, its :class:`Robustness` record and,
+        where the statement has readings, its value under each.
+
+        Parameters
+        ----------
+        result : mechrepro.sweep.SweepResult
+            The sweep over what the paper leaves open.
+        outputs : mapping
+            Claim id -> the output of ``result`` that tests it.
+        readings : mapping, optional
+            Output -> ``{reading: value}`` (:func:`mechrepro.sweep.central_readings`); outputs
+            without an entry are checked without readings.
+        flip_points : int
+            Resolution of the threshold scan of each predicate
+            (:meth:`mechrepro.sweep.SweepResult.robustness`).
+
+        Examples
+        --------
+        >>> import pathlib, tempfile
+        >>> from mechrepro.sweep import Uniform, sweep
+        >>> f = pathlib.Path(tempfile.mkdtemp()) / "claims.csv"
+        >>> _ = f.write_text("id,quantity,published,unit,source,tolerance,basis,expect,note\\n"
+        ...                  "pos,demo,true,,demo,,reconstruction,reproduce,\\n")
+        >>> claims = Claims("demo", f)
+        >>> res = sweep(lambda x: {"pos": x > 0}, [Uniform("x", -1, 3, "demo")], samples=8, processes=1)
+        >>> claims.check_swept(res, {"pos": "pos"})
+        >>> claims["pos"].status, round(claims["pos"].robustness.fraction, 3)
+        ('reproduced', 0.778)
+        """
+        for cid, out in outputs.items():
+            self.check(cid, result.central[out], robustness=result.robustness(out, flip_points=flip_points),
+                       readings=(readings or {}).get(out))
 
     def check(self, cid: str, value, input_bound: float | None = None, *,
               robustness: Robustness | None = None, readings: dict | None = None) -> Claim:

@@ -75,6 +75,28 @@ class Notebook:
             value = value.item()
         _glue(name, value, display=display)
 
+    def glue_all(self, **values) -> None:
+        """Glue several values at once: ``nb.glue_all(kc0=kc0, kp=kp)``."""
+        for name, value in values.items():
+            self.glue(name, value)
+
+    def glue_sweep(self, prefix: str, result) -> None:
+        """Glue the summary of a sweep for the prose: ``<prefix>_<output>_<statistic>`` for each
+        statistic of :meth:`mechrepro.sweep.SweepResult.summary` that the output has (``central``,
+        ``min``, ``max`` for a number; ``central``, ``fraction`` for a predicate)."""
+        for output, row in result.summary().iterrows():
+            for key, value in row.items():
+                if value is not None and not (isinstance(value, float) and np.isnan(value)):
+                    self.glue(f"{prefix}_{output}_{key.split()[0]}", value)
+
+    def glue_printed(self, prefix: str = "pub_") -> None:
+        """Glue the printed text of every claim as ``<prefix><id with '.' -> '_'>``, exponents as
+        superscripts (``2.24×10^6`` -> ``2.24×10⁶``), for quoting the paper in prose."""
+        from .render import pretty_printed
+
+        for c in self.claims:
+            self.glue(prefix + c.id.replace(".", "_"), pretty_printed(c.published))
+
     def glue_published(self, names: dict[str, str]) -> None:
         """Glue the printed text of claims (``glue name -> claim id``) for quoting in prose."""
         for name, cid in names.items():

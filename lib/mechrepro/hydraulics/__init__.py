@@ -24,12 +24,15 @@ Modules
     :mod:`~mechrepro.hydraulics.sizing` (Eqs. 19-21, the trade-off, the Sec. 3.3 chain),
     :mod:`~mechrepro.hydraulics.nonlinear` (Eqs. 1-9 simulated, the Fig. 8 scenario),
     :mod:`~mechrepro.hydraulics.qft_problem` (the QFT problem of Sec. 4 for
-    :mod:`mechrepro.qft`), :mod:`~mechrepro.hydraulics.plots` (figures).
+    :mod:`mechrepro.qft`), :mod:`~mechrepro.hydraulics.design` (the Sec. 4 designs
+    and their verification, end to end), :mod:`~mechrepro.hydraulics.plots` (figures).
 
 Everything public is re-exported here: ``from mechrepro import hydraulics as h; h.valve_flows(...)``.
 Step inputs and step-response measures are in :mod:`mechrepro.signal.steps`.
 """
 
+from .design import *  # noqa: F403
+from .design import __all__ as _design_all
 from .linear import *  # noqa: F403
 from .linear import __all__ as _linear_all
 from .nonlinear import *  # noqa: F403
@@ -48,4 +51,4 @@ from .valve import *  # noqa: F403
 from .valve import __all__ as _valve_all
 
 __all__ = [*_valve_all, *_stiffness_all, *_linear_all, *_system_all, *_sizing_all, *_nonlinear_all, *_qft_all,
-           *_plots_all]
+           *_design_all, *_plots_all]

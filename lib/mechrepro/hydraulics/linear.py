@@ -36,8 +36,7 @@ import pandas as pd
 from scipy.optimize import brentq
 
 from ..signal.steps import max_bode_difference
-from ..validation import finite, positive
-from ._fields import check_fields
+from ..validation import check_fields, finite, positive
 
 __all__ = [
     "LinearPlant",

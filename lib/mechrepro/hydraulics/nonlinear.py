@@ -46,8 +46,7 @@ import pandas as pd
 from scipy.integrate import solve_ivp
 
 from ..signal.steps import filtered_step_input, step_input, step_metrics
-from ..validation import finite, nonnegative, positive
-from ._fields import check_fields
+from ..validation import check_fields, finite, nonnegative, positive
 from .system import HydraulicSystem
 from .valve import steady_state_command
 

@@ -40,8 +40,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from ..validation import finite, nonnegative, positive, scalar_or_array
-from ._fields import check_fields
+from ..validation import check_fields, finite, nonnegative, positive, scalar_or_array
 
 __all__ = [
     "Cylinder",

@@ -22,7 +22,7 @@ from pathlib import Path
 
 import pandas as pd
 
-from ._fields import check_fields
+from ..validation import check_fields
 from .linear import LinearPlant
 from .stiffness import Cylinder, Fluid, Hose, Pipe, stiffness_max, stiffness_min
 from .valve import Valve, null_point_coefficients

@@ -25,8 +25,7 @@ from dataclasses import dataclass
 import control
 import numpy as np
 
-from ..validation import finite, scalar_or_array
-from ._fields import check_fields
+from ..validation import check_fields, finite, scalar_or_array
 
 __all__ = [
     "Valve",

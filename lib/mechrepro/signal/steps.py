@@ -32,7 +32,6 @@ __all__ = [
     "step_metrics",
     "step_info_table",
     "step_responses_agree",
-    "within_threshold",
 ]
 
 
@@ -287,31 +286,3 @@ def max_bode_difference(sys_a, sys_b, omega) -> tuple[float, float]:
     h_b = np.asarray(control.frequency_response(sys_b, w).complex).ravel()
     ratio = h_a / h_b
     return float(np.max(np.abs(20.0 * np.log10(np.abs(ratio))))), float(np.max(np.abs(np.degrees(np.angle(ratio)))))
-
-
-def within_threshold(values, *, threshold: float) -> bool:
-    """Whether every value is below ``threshold``: a predicate for sweeps over a threshold alone.
-
-    When only a threshold is swept, compute the measured quantities once
-    (e.g. :func:`max_step_difference` of each pair) and sweep
-    ``functools.partial(within_threshold, values)``: the same verdict as
-    :func:`step_responses_agree` without recomputing the responses.
-
-    Parameters
-    ----------
-    values : float or array_like
-        Measured quantities (finite).
-    threshold : float
-        The limit (same unit).
-
-    Returns
-    -------
-    bool
-        ``max(values) < threshold``.
-
-    Examples
-    --------
-    >>> within_threshold([0.26, 0.05], threshold=0.1), within_threshold(0.005, threshold=0.01)
-    (False, True)
-    """
-    return bool(np.max(finite("values", values)) < float(finite("threshold", threshold)))

@@ -10,7 +10,7 @@ CSV; :func:`frustum_gcode` generates the paper's parts. Command line:
 ``python -m mechrepro.toolpath INPUT -o OUTPUT --format apdl``.
 """
 
-from .frustum import frustum_gcode, layer_radii
+from .frustum import frustum_gcode, frustum_layers, layer_radii
 from .gcode import (
     ARC,
     ARC_TOL_IN,
@@ -37,5 +37,6 @@ from .writers import FORMATS, render, to_apdl, to_csv, to_lsdyna, write
 
 __all__ = ["ARC", "ARC_TOL_IN", "ARC_TOL_MM", "DEFAULT_RAPID", "DWELL", "FEED", "FORMATS", "IGNORED_G", "IGNORED_M",
            "KIND_NAMES", "RAPID", "REFUSED", "START", "STATE_G", "STATE_M", "GCodeError", "GCodeWarning",
-           "ToolPath", "arc_segments", "frustum_gcode", "layer_radii", "parse_gcode", "read_gcode", "render",
+           "ToolPath", "arc_segments", "frustum_gcode", "frustum_layers", "layer_radii", "parse_gcode",
+           "read_gcode", "render",
            "to_apdl", "to_csv", "to_lsdyna", "write"]

@@ -27,15 +27,43 @@ import numpy as np
 from ..validation import positive
 from .gcode import arc_segments
 
-__all__ = ["frustum_gcode", "layer_radii"]
+__all__ = ["frustum_gcode", "frustum_layers", "layer_radii"]
 
 
-def _check(wall_angle_deg, height, step_down, top_radius, feed):
+def frustum_layers(wall_angle_deg: float, height: float, step_down: float, top_radius: float) -> int:
+    """Check the geometry of a frustum and return its number of layers ``H / Δz``.
+
+    Parameters
+    ----------
+    wall_angle_deg : float
+        Wall angle φ from the sheet plane [deg], 0 < φ < 90.
+    height : float
+        Part height H [mm], a whole number of step-downs.
+    step_down : float
+        Step-down Δz [mm], at most H.
+    top_radius : float
+        Radius of the top contour [mm]; the cone must not close above the depth H.
+
+    Returns
+    -------
+    int
+        The number of layers.
+
+    Raises
+    ------
+    ValueError
+        Naming the input: a non-number, a non-positive value, a wall angle of 90 degrees or more,
+        a step-down above the height, a height that is not a whole number of step-downs, or a cone
+        that closes before the depth H.
+
+    Examples
+    --------
+    >>> frustum_layers(60.0, 50.0, 1.0, 50.0)
+    50
+    """
     for name, v in (("wall angle", wall_angle_deg), ("height", height), ("step down", step_down),
-                    ("top radius", top_radius), ("feed", feed)):
-        if not isinstance(v, int | float | np.integer | np.floating) or isinstance(v, bool):
-            raise ValueError(f"the {name} must be a positive number, got {v!r}")
-        positive(f"the {name}", v)
+                    ("top radius", top_radius)):
+        _number(name, v)
     if not wall_angle_deg < 90:
         raise ValueError(f"the wall angle must be below 90 degrees, got {wall_angle_deg!r}")
     if step_down > height:
@@ -49,6 +77,17 @@ def _check(wall_angle_deg, height, step_down, top_radius, feed):
         raise ValueError(f"the cone closes before the depth {height} mm: the top radius {top_radius} mm is too small "
                          f"for a {wall_angle_deg} degree wall")
     return n
+
+
+def _number(name, v):
+    if not isinstance(v, int | float | np.integer | np.floating) or isinstance(v, bool):
+        raise ValueError(f"the {name} must be a positive number, got {v!r}")
+    positive(f"the {name}", v)
+
+
+def _check(wall_angle_deg, height, step_down, top_radius, feed):
+    _number("feed", feed)
+    return frustum_layers(wall_angle_deg, height, step_down, top_radius)
 
 
 def layer_radii(wall_angle_deg: float, height: float, step_down: float, top_radius: float) -> tuple[np.ndarray, np.ndarray]:

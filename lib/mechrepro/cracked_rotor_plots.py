@@ -1,0 +1,183 @@
+"""Figures of the cracked-rotor paper (matplotlib), from the results of :mod:`mechrepro.cracked_rotor`.
+
+Each function returns a closed :class:`matplotlib.figure.Figure` (for
+``myst_nb.glue``), with labelled axes and units. Units are those of Eq. (4):
+time in ``1/omega_n``, speeds in ``omega_n``, displacements in the static
+deflection ``delta``. Fonts follow the matplotlib rcParams (the book's style).
+
+The figure numbers are the paper's: Eq. (2)'s stiffness (no figure number),
+Figs. 4-5 (spectra of a slow and a fast run-up), Fig. 6 (opening degree over
+the run-up rate), Figs. 7-8 (over the bearing nonlinearity), and our order
+tracks (a cross-check of Figs. 4-5, not the paper's).
+"""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Mapping, Sequence
+
+import matplotlib.pyplot as plt
+import numpy as np
+
+from . import rotor as rt
+from .cracked_rotor import BAND_CENTRES, OpeningRecord, RunUpSpectra
+
+__all__ = ["bearing_figure", "crack_stiffness_figure", "rate_figure", "spectra_figure", "tracks_figure"]
+
+
+def crack_stiffness_figure(alpha: float):
+    """Eq. (2): the stiffness ``k_zeta / k`` of the breathing crack over the breathing angle, as repaired and as
+    extracted (the second branch with ``sin 4 pi``, a typo of ``sin 4 phi``).
+
+    Parameters
+    ----------
+    alpha : float
+        Crack half-angle [rad].
+
+    Returns
+    -------
+    matplotlib.figure.Figure
+
+    Examples
+    --------
+    >>> import matplotlib; matplotlib.use("Agg")
+    >>> crack_stiffness_figure(math.pi / 6).axes[0].get_xlabel()
+    'breathing angle $\\\\varphi$ [deg]'
+    """
+    phi = np.linspace(-math.pi / 2, 3 * math.pi / 2, 2001)
+    closing = phi[(phi >= math.pi / 2 - alpha) & (phi < math.pi / 2 + alpha)]
+    fig, ax = plt.subplots(figsize=(7.0, 3.4))
+    ax.plot(np.degrees(phi), rt.crack_stiffness(alpha, phi), lw=2, label=r"Eq. (2) repaired: $\sin 4\varphi$")
+    ax.plot(np.degrees(closing), rt.closing_branch_as_extracted(alpha, closing), "--", color="C3",
+            label=r"second branch as extracted: $\sin 4\pi$")
+    ax.set(xlabel=r"breathing angle $\varphi$ [deg]", ylabel=r"$k_\zeta / k$ [-]")
+    ax.legend(loc="center right")
+    plt.close(fig)
+    return fig
+
+
+def spectra_figure(cases: Mapping, lam: float, *, band_halfwidth: float = 0.1):
+    """Figs. 4-5: the wavelet spectrum (top) and the HHMS (bottom) on the order axis, healthy (left) and cracked
+    (right), of the run-ups at rate ``lam``; the bands around orders 1/2, 1 and 2 shaded.
+
+    Parameters
+    ----------
+    cases : mapping
+        ``(lam, "healthy" | "cracked") -> RunUpSpectra`` (:func:`mechrepro.cracked_rotor.detection_spectra`).
+    lam : float
+        The run-up rate to draw [-].
+    band_halfwidth : float
+        Half-width of the shaded bands [order].
+
+    Returns
+    -------
+    matplotlib.figure.Figure
+    """
+    for name in ("healthy", "cracked"):
+        if not isinstance(cases.get((lam, name)), RunUpSpectra):
+            raise ValueError(f"spectra_figure: no {name} run-up at lam = {lam!r} in the cases")
+    fig, axes = plt.subplots(2, 2, figsize=(7.0, 5.6), sharex=True)
+    for row, method in enumerate(("wavelet", "hhms")):
+        for col, name in enumerate(("healthy", "cracked")):
+            ax, s = axes[row, col], cases[(lam, name)]
+            ax.plot(s.centres, s.spectrum(method, "order"), drawstyle="steps-mid", color=f"C{3 * col}")
+            for centre in BAND_CENTRES.values():
+                ax.axvspan(centre - band_halfwidth, centre + band_halfwidth, color="0.92", lw=0)
+            ax.set(title=f"{'HHMS' if row else 'wavelet'}, {name}", xlabel="order [-]" if row else "",
+                   ylabel="amplitude per bin [δ]" if col == 0 else "")
+    fig.tight_layout()
+    plt.close(fig)
+    return fig
+
+
+def tracks_figure(tracks: Mapping, lam: float):
+    """Our order tracks (orders 1/2, 1, 2 by complex demodulation) of the healthy and the cracked run-up.
+
+    Parameters
+    ----------
+    tracks : mapping
+        ``"healthy" | "cracked" -> {"omega": speeds, 0.5: ..., 1.0: ..., 2.0: ...}``
+        (:func:`mechrepro.cracked_rotor.detection_tracks`).
+    lam : float
+        The run-up rate, for the titles [-].
+
+    Returns
+    -------
+    matplotlib.figure.Figure
+
+    Examples
+    --------
+    >>> import matplotlib; matplotlib.use("Agg")
+    >>> w = np.linspace(0.2, 2.5, 50)
+    >>> t = {"omega": w, 0.5: w * 0 + 1e-3, 1.0: w * 0 + 1.0, 2.0: w * 0 + 1e-2}
+    >>> len(tracks_figure({"healthy": t, "cracked": t}, 0.01).axes)
+    2
+    """
+    fig, axes = plt.subplots(1, 2, figsize=(7.0, 3.4), sharey=True)
+    for ax, (name, t) in zip(axes, tracks.items(), strict=True):
+        for order, colour in ((0.5, "C2"), (1.0, "C0"), (2.0, "C3")):
+            ax.semilogy(t["omega"], t[order], color=colour, label=f"order {order:g}")
+        ax.set(title=f"{name}, λ = {lam:g}", xlabel=r"running speed $\omega/\omega_n$ [-]")
+    axes[0].set(ylabel="amplitude [δ]")
+    fig.legend(*axes[0].get_legend_handles_labels(), loc="upper center", ncols=3)
+    fig.tight_layout(rect=(0, 0, 1, 0.9))
+    plt.close(fig)
+    return fig
+
+
+def rate_figure(records: Sequence[OpeningRecord], lams: Sequence[float], *, scale: float = 1.0):
+    """Fig. 6 (a)-(c): the largest opening degree ``p`` per revolution over time, one panel per run-up rate.
+
+    Parameters
+    ----------
+    records : sequence of OpeningRecord
+        One per rate (:func:`mechrepro.cracked_rotor.rate_records`).
+    lams : sequence of float
+        The rates [-], for the titles.
+    scale : float
+        Factor of ``p`` (the ``4a/l`` fitted on Fig. 6a) [-].
+
+    Returns
+    -------
+    matplotlib.figure.Figure
+    """
+    if len(records) != len(lams):
+        raise ValueError(f"rate_figure: {len(records)} records for {len(lams)} rates")
+    fig, axes = plt.subplots(len(lams), 1, figsize=(7.0, 2.0 * len(lams)), squeeze=False)
+    for ax, lam, rec, panel in zip(axes[:, 0], lams, records, "abcdefgh", strict=False):
+        ax.plot(rec.t_rev, scale * rec.envelope, lw=0.8, color="C0")
+        ax.set(title=f"({panel}) λ = {lam:g}", ylabel="largest p per rev. [-]")
+    axes[-1, 0].set(xlabel=r"dimensionless time $\omega_n t$ [-]")
+    fig.tight_layout()
+    plt.close(fig)
+    return fig
+
+
+def bearing_figure(records: Mapping[float, OpeningRecord], label: str, *, scale: float = 1.0, mark: float | None = 160.0):
+    """Figs. 7-8: the largest opening degree per revolution for several values of a bearing coefficient.
+
+    Parameters
+    ----------
+    records : mapping
+        Coefficient value -> OpeningRecord (:func:`mechrepro.cracked_rotor.bearing_records`).
+    label : str
+        The coefficient's symbol for the legend (LaTeX allowed).
+    scale : float
+        Factor of ``p`` (the ``4a/l`` fitted on Fig. 6a) [-].
+    mark : float, optional
+        A time to mark with a dotted line [1/omega_n] (the paper's statements compare before and after it).
+
+    Returns
+    -------
+    matplotlib.figure.Figure
+    """
+    fig, ax = plt.subplots(figsize=(7.0, 3.2))
+    for key, rec in records.items():
+        ax.plot(rec.t_rev, scale * rec.envelope, lw=1, label=f"{label} = {key:g}")
+    if mark is not None:
+        ax.axvline(mark, color="0.6", lw=0.8, ls=":")
+    ax.set(xlabel=r"dimensionless time $\omega_n t$ [-]", ylabel="largest p per revolution [-]")
+    ax.legend()
+    fig.tight_layout()
+    plt.close(fig)
+    return fig
