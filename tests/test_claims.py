@@ -196,7 +196,12 @@ def test_verdict_counts_and_lists_discrepancies(tmp_path):
 def test_verdict_counts_calibration_targets_apart(tmp_path):
     c = _checked(tmp_path, "a,q,3.6,kW,Fig. 5,,printed,reproduce,Calibration target: fitted.\n"
                            "b,q,1.25,-,Table 1,,printed,reproduce,\n", {"a": 3.6, "b": 1.25})
-    assert "<strong>2</strong> reproduced (1 calibration targets)" in c.verdict()
+    v = c.verdict()
+    # a row matched by fitting a constant to it is not evidence: not reproduced, not checkable
+    assert "Verdict: 1 of 1 checkable claims reproduced (2 claims in all, 1 used for calibration)" in v
+    assert "<strong>1</strong> reproduced" in v and "<strong>1</strong> calibration targets" in v
+    assert c.evidence_counts()["calibration"] == 1 and c["a"].evidence == "calibration"
+    assert c["a"].status == "reproduced"  # the fit matched: the contract's status is unchanged
 
 
 def test_published_value_is_the_printed_number(tmp_path):

@@ -369,7 +369,7 @@ def test_scoreboard_markdown(tmp_path):
     ]))
     md = book.scoreboard_markdown(tmp_path, ["99-test"], {"99-test": "Test paper"})
     # columns: reproduced, contradictions, disagreements, inconclusive, unavailable, FAILED, total
-    assert "| [Test paper](claims-99-test) | 1 | 1 | 1 | 0 | 0 | 0 | 3 |" in md
+    assert "| [Test paper](claims-99-test) | 1 | 0 | 1 | 1 | 0 | 0 | 0 | 3 |" in md
     assert ('<a class="mr-claim-link" href="../notebooks/99-test.html#claim-99-test-b">99 <code>b</code></a> '
             "(Table 2): printed 2.5, ours 2.70. A typo.") in md
     assert "### Contradictions in the paper's own numbers (1)" in md

@@ -73,10 +73,12 @@ STATUSES = ("reproduced", "discrepancy", "inconclusive", "unavailable", "FAILED"
 CALIBRATION_PREFIX = "Calibration target"
 EXPECT_TO_STATUS = {"reproduce": "reproduced", "discrepancy": "discrepancy", "inconclusive": "inconclusive",
                     "unavailable": "unavailable"}
-#: the split of the verdict by evidence (DESIGN.md, *Evidence and robustness*), in reading order
-EVIDENCE = ("reproduced", "contradiction", "disagreement", "inconclusive", "unavailable", "FAILED")
+#: the split of the verdict by evidence (DESIGN.md, *Evidence and robustness*), in reading order; a
+#: ``calibration`` row matched because a model constant was fitted to it, so it is not counted as reproduced
+EVIDENCE = ("reproduced", "calibration", "contradiction", "disagreement", "inconclusive", "unavailable", "FAILED")
 EVIDENCE_LABELS = {
     "reproduced": "reproduced",
+    "calibration": "calibration targets (fitted here, not evidence)",
     "contradiction": "contradictions in the paper's own numbers",
     "disagreement": "robust disagreements of our reconstruction",
     "inconclusive": "inconclusive",
@@ -85,12 +87,19 @@ EVIDENCE_LABELS = {
 }
 
 
-def evidence_class(status: str, basis: str) -> str:
-    """The evidence class of a claim (a key of :data:`EVIDENCE`) from its status and basis.
+def evidence_class(status: str, basis: str, note: str = "") -> str:
+    """The evidence class of a claim (a key of :data:`EVIDENCE`) from its status, basis and note.
+
+    A reproduced row whose note starts with :data:`CALIBRATION_PREFIX` is a ``calibration`` target: a
+    constant was fitted so that it matches, so the match is not evidence.
 
     >>> evidence_class("discrepancy", "printed"), evidence_class("discrepancy", "reconstruction")
     ('contradiction', 'disagreement')
+    >>> evidence_class("reproduced", "reconstruction", "Calibration target: 4a/l is fitted to it.")
+    'calibration'
     """
+    if status == "reproduced" and (note or "").startswith(CALIBRATION_PREFIX):
+        return "calibration"
     if status == "discrepancy":
         return "disagreement" if basis == "reconstruction" else "contradiction"
     if status not in STATUSES:
@@ -108,7 +117,7 @@ def evidence_counts(records, *, findings: bool = False) -> dict[str, int]:
     for rec in records:
         if findings and same_finding_as(rec.get("note", "")):
             continue
-        counts[evidence_class(rec["status"], rec.get("basis", "printed"))] += 1
+        counts[evidence_class(rec["status"], rec.get("basis", "printed"), rec.get("note", ""))] += 1
     return counts
 
 
@@ -416,7 +425,7 @@ class Claim:
     @property
     def evidence(self) -> str:
         """The evidence class of the outcome (a key of :data:`EVIDENCE`)."""
-        return evidence_class(self.status, self.basis)
+        return evidence_class(self.status, self.basis, self.note)
 
     def tolerance_text(self) -> str:
         """The tolerance in words, for the report."""
@@ -804,11 +813,12 @@ class Claims:
         from .render import verdict_html
 
         ev = self.evidence_counts()
-        checkable = len(self) - ev["unavailable"]
-        title = f"Verdict: {ev['reproduced']} of {checkable} checkable claims reproduced ({len(self)} claims in all)"
-        calibrated = sum(c.status == "reproduced" and c.note.startswith(CALIBRATION_PREFIX) for c in self)
+        checkable = len(self) - ev["unavailable"] - ev["calibration"]
+        fitted = f", {ev['calibration']} used for calibration" if ev["calibration"] else ""
+        title = (f"Verdict: {ev['reproduced']} of {checkable} checkable claims reproduced "
+                 f"({len(self)} claims in all{fitted})")
         href = f"#{discrepancies_label}" if discrepancies_label else None
-        return verdict_html(self.records(), self.paper, title, href, calibrated) + "\n"
+        return verdict_html(self.records(), self.paper, title, href) + "\n"
 
     def table(self):
         """The comparison as a pandas DataFrame."""

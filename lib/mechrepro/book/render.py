@@ -30,6 +30,7 @@ __all__ = ["BADGE_COLOURS", "claim_anchor", "claims_table_html", "format_like", 
 #: colours of the evidence classes (badges, scoreboard chart)
 BADGE_COLOURS = {
     "reproduced": "#2e7d32",
+    "calibration": "#5f8f62",
     "contradiction": "#b3261e",
     "disagreement": "#b26a00",
     "inconclusive": "#1f5fa8",
@@ -38,6 +39,7 @@ BADGE_COLOURS = {
 }
 _SHORT = {
     "reproduced": "reproduced",
+    "calibration": "calibration",
     "contradiction": "contradiction",
     "disagreement": "disagreement",
     "inconclusive": "inconclusive",
@@ -51,7 +53,7 @@ _BASIS_SHORT = {"printed": "printed", "equations": "eqs.", "reconstruction": "re
 
 def record_evidence(rec: dict) -> str:
     """The evidence class of a claim record (its ``evidence`` field, or derived from status and basis)."""
-    return rec.get("evidence") or evidence_class(rec["status"], rec.get("basis", "printed"))
+    return rec.get("evidence") or evidence_class(rec["status"], rec.get("basis", "printed"), rec.get("note", ""))
 
 
 def claim_anchor(paper: str, cid: str) -> str:
@@ -203,8 +205,7 @@ def claims_table_html(records: list[dict], paper: str) -> str:
     return "".join(out)
 
 
-def verdict_html(records: list[dict], paper: str, title: str, diagnoses_href: str | None = None,
-                 calibrated: int = 0) -> str:
+def verdict_html(records: list[dict], paper: str, title: str, diagnoses_href: str | None = None) -> str:
     """The verdict box: counts in the split by evidence, then one line per finding linked to its row.
 
     A finding is a claim whose status is ``discrepancy``, ``inconclusive`` or ``FAILED``; its line reads
@@ -219,8 +220,8 @@ def verdict_html(records: list[dict], paper: str, title: str, diagnoses_href: st
     distinct = evidence_counts(records, findings=True)
     chips = []
     for k in EVIDENCE:
-        if counts[k] or k not in ("FAILED", "inconclusive"):
-            extra = f" ({calibrated} calibration targets)" if k == "reproduced" and calibrated else ""
+        if counts[k] or k not in ("FAILED", "inconclusive", "calibration"):
+            extra = ""
             if distinct[k] != counts[k]:
                 extra = f" ({distinct[k]} distinct {'finding' if distinct[k] == 1 else 'findings'})"
             chips.append(f'<span class="mr-chip" style="border-color:{BADGE_COLOURS[k]}">'

@@ -93,9 +93,11 @@ def headline_markdown(reports: dict[str, list[dict]]) -> str:
         for k, v in evidence_counts(records, findings=True).items():
             distinct[k] += v
     n = sum(t.values())
-    checkable = n - t["unavailable"]
+    checkable = n - t["unavailable"] - t["calibration"]
     text = (f"So far {len(reports)} of the seven papers are reproduced here, with {n} published claims in all. "
-            f"Of the {checkable} that can be recomputed, **{t['reproduced']} are reproduced**; "
+            f"Of the {checkable} that can be recomputed"
+            + (f" (not counting {t['calibration']} to which a model constant was fitted)" if t["calibration"] else "")
+            + f", **{t['reproduced']} are reproduced**; "
             f"**{t['contradiction']} are contradictions in the papers' own numbers or equations** "
             f"({distinct['contradiction']} distinct findings: a printed value that the paper's own inputs cannot "
             f"give); **{t['disagreement']} are robust disagreements of "
@@ -201,7 +203,8 @@ def scoreboard_markdown(claims_dir: Path, papers: list[str], titles: dict[str, s
     """The scoreboard as MyST Markdown: counts per paper and in total in the split by evidence,
     each paper linked to its claims table, then every finding (discrepancy or inconclusive) with
     printed against ours and its note's first sentence, linked to its row of the claims table."""
-    heads = ["reproduced", "paper contradicts itself", "our model disagrees", "inconclusive", "unavailable", "FAILED"]
+    heads = ["reproduced", "calibration targets", "paper contradicts itself", "our model disagrees", "inconclusive",
+             "unavailable", "FAILED"]
     lines = ['<div class="mr-table-wrap">', "", "| paper | " + " | ".join(heads) + " | total |",
              "|" + "---|" * (len(heads) + 2)]
     totals = dict.fromkeys(EVIDENCE, 0)
