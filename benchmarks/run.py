@@ -217,7 +217,7 @@ def main(argv: list[str] | None = None) -> int:
         report["reference"] = {"what": "trivial notebook through the runner, best of 2", "seconds": ref}
         print(f"reference: trivial notebook {ref:.2f} s", flush=True)
         papers = reproduce.list_papers(ROOT)
-        results = reproduce.run(ROOT, papers, ROOT / "_build" / "bench", {}, args.jobs, force=True, cache=False)
+        results = reproduce.run(ROOT, papers, ROOT / "_build" / "bench", {}, jobs=args.jobs, force=True, cache=False)
         for r in results:
             report["notebooks"][r.paper] = {"seconds": r.seconds, "ratio_to_reference": r.seconds / ref,
                                             "ok": r.ok, "counts": r.counts, **({"error": r.error} if r.error else {})}

@@ -263,7 +263,7 @@ def test_cache_entry_round_trip_and_corruption(tmp_path):
     executed, claims = tmp_path / "e.ipynb", tmp_path / "c.json"
     executed.write_text("{}")
     claims.write_text("[]")
-    entry = store.store("99-test", parts, executed, claims, None, 1.5)
+    entry = store.store("99-test", parts, executed, claims=claims, artifacts=None, seconds=1.5)
     found, why = store.lookup("99-test", parts)
     assert found is not None and found.seconds == 1.5 and why == ""
     other = _parts(root, {"claims_dir": "x"})
@@ -271,12 +271,12 @@ def test_cache_entry_round_trip_and_corruption(tmp_path):
     (entry.path / "executed.ipynb").write_text('{"cells": [')  # truncated by a crash
     found, why = store.lookup("99-test", parts)
     assert found is None and "executed.ipynb missing or altered" in why and not entry.path.exists()
-    entry = store.store("99-test", parts, executed, claims, None, 1.5)
+    entry = store.store("99-test", parts, executed, claims=claims, artifacts=None, seconds=1.5)
     (entry.path / "entry.json").write_text("not json")
     found, why = store.lookup("99-test", parts)
     assert found is None and "entry.json unreadable" in why
     for i in range(nbcache.KEEP + 3):  # old entries are pruned
-        store.store("99-test", _parts(root, {"i": i}), executed, claims, None, 1.0)
+        store.store("99-test", _parts(root, {"i": i}), executed, claims=claims, artifacts=None, seconds=1.0)
     assert len(list((tmp_path / "cache" / "99-test").iterdir())) == nbcache.KEEP
 
 

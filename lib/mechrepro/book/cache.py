@@ -230,7 +230,7 @@ class NotebookCache:
         entries = self._entries(paper)
         return entries[0][2] if entries else None
 
-    def store(self, paper: str, parts: KeyParts, executed: Path, claims: Path | None, artifacts: Path | None,
+    def store(self, paper: str, parts: KeyParts, executed: Path, *, claims: Path | None, artifacts: Path | None,
               seconds: float) -> CacheEntry | None:
         """Store one run's outputs; returns the entry, or ``None`` if it could not be written.
 

@@ -389,7 +389,7 @@ def _check_names(root: Path, papers: list[str], parameters: dict, paper_paramete
         raise ParameterError("\n".join(problems))
 
 
-def run(root: Path, papers: list[str], build: Path, parameters: dict, jobs: int, progress: bool = True, *,
+def run(root: Path, papers: list[str], build: Path, parameters: dict, *, jobs: int, progress: bool = True,
         force: bool = False, cache: bool | str | Path = True, paper_parameters: dict[str, dict] | None = None,
         library: Path | None = None, say=None) -> list[RunResult]:
     """Run (or restore from the cache) several notebooks; results in the order of ``papers``.
@@ -458,8 +458,8 @@ def run(root: Path, papers: list[str], build: Path, parameters: dict, jobs: int,
                         res = RunResult(p, float("nan"), f"{type(exc).__name__}: {exc}")
                     _, parts, res.why = todo[p]
                     if store is not None and not res.error:
-                        store.store(p, parts, build / "executed" / f"{p}.ipynb", build / "claims" / f"{p}.json",
-                                    root / "_build" / "artifacts" / p, res.seconds)
+                        store.store(p, parts, build / "executed" / f"{p}.ipynb", claims=build / "claims" / f"{p}.json",
+                                    artifacts=root / "_build" / "artifacts" / p, seconds=res.seconds)
                     results[p] = res
                     if progress:
                         say(progress_line(res))
@@ -553,10 +553,10 @@ def robustness(root: Path, papers: list[str], build: Path, parameters: dict, job
     if not swept:
         return [], [], []
     say(f"default run of {', '.join(swept)}:")
-    first = run(root, swept, build, parameters, jobs, force=force, paper_parameters=paper_parameters, say=say)
+    first = run(root, swept, build, parameters, jobs=jobs, force=force, paper_parameters=paper_parameters, say=say)
     robust_build = build / "robustness"
     say(f"robustness run ({factor}x {ROBUSTNESS_PARAMETER}) into {robust_build}:")
-    second = run(root, swept, robust_build, parameters, jobs, force=force, paper_parameters=robust_params, say=say)
+    second = run(root, swept, robust_build, parameters, jobs=jobs, force=force, paper_parameters=robust_params, say=say)
     changes = []
     for p in swept:
         changes += compare_verdicts(p, build / "claims" / f"{p}.json", robust_build / "claims" / f"{p}.json")
@@ -632,7 +632,7 @@ def main(argv: list[str] | None = None) -> int:
         print(f"robustness: {len(swept)} notebooks, {args.factor}x {ROBUSTNESS_PARAMETER}: "
               f"{len(changes)} verdicts changed; {time.perf_counter() - t0:.1f} s")
         return 1 if changes or any(r.error for r in results) else 0
-    results = run(root, papers, build, {}, args.jobs, force=args.force, cache=cache,
+    results = run(root, papers, build, {}, jobs=args.jobs, force=args.force, cache=cache,
                   paper_parameters=paper_parameters, say=say)
     _print_problems(results)
     ran = sum(not r.cached for r in results)

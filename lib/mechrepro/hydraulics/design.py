@@ -116,17 +116,18 @@ def force_control_designs(hoses: HydraulicSystem, pipes: HydraulicSystem, uncert
 
     Examples
     --------
+    The full design takes seconds (notebook 01 runs it); the inputs are checked first:
+
     >>> import pathlib, mechrepro
     >>> from mechrepro import hydraulics as h
     >>> data = pathlib.Path(mechrepro.__file__).parents[2] / "data" / "01-hydraulic-force-control"
     >>> tf = h.read_transfer_functions(data)
     >>> specs = h.qft_specs(tf, h.read_design_frequencies(data), delta1=1.3)
-    >>> box = {"f_v": (50.0, 100.0, 200.0), "k_qu": (3.2e-5, 5.6e-5, 5.6e-5), "k_c": (6e-13, 6.4e-13, 1.3e-12),
-    ...        "k_h": (1e6, 2.2e6, 4e6), "omega_nv": (880.0, 1100.0, 1320.0), "xi_v": (0.7, 0.9, 1.1)}
-    >>> d = force_control_designs(h.system_from_tables(data), h.system_from_tables(data, line="pipe"), box, specs,
-    ...                           pipe_design=(tf["g_pipe"], tf["f_pipe"]))   # doctest: +SKIP
-    >>> sorted(d.checks)   # doctest: +SKIP
-    ['hoses, our G and F', 'pipes, Eqs. (36)-(37)']
+    >>> force_control_designs(h.system_from_tables(data), h.system_from_tables(data, line="pipe"), {}, specs,
+    ...                       pipe_design=(tf["g_pipe"],))
+    Traceback (most recent call last):
+    ...
+    ValueError: pipe_design must be (controller, prefilter), Eqs. (36)-(37)
     """
     if len(pipe_design) != 2:
         raise ValueError("pipe_design must be (controller, prefilter), Eqs. (36)-(37)")
