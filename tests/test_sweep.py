@@ -141,3 +141,40 @@ def test_latin_hypercube_stratifies_each_input():
     res = sweep(dict, [Uniform("x", 0.0, 1.0, "demo")], samples=10, method="lhs", processes=1)
     strata = np.floor(res.frame["x"].to_numpy() * 10)
     assert sorted(strata) == list(range(10))
+
+
+# -- one-at-a-time swings and the pushed corner (appended) -----------------------------------------------------------
+
+def _swings(func, inputs):
+    from mechrepro.sweep import one_at_a_time
+
+    centre = {i.name: i.central for i in inputs}
+    return pd.DataFrame([{"input": n, "setting": lab, "value": func(**(centre | {n: v}))}
+                         for n, lab, v in one_at_a_time(inputs)])
+
+
+def test_one_at_a_time_moves_each_input_to_each_end_and_option():
+    from mechrepro.sweep import one_at_a_time
+
+    settings = one_at_a_time(CARNOT + [Choice("reading", ("a", "b", "c"), "three readings", central="b")])
+    assert settings == [("t_sink_celsius", "low", 35.0), ("t_sink_celsius", "high", 55.0),
+                        ("t_source_celsius", "low", -5.0), ("t_source_celsius", "high", 15.0),
+                        ("reading", "a", "a"), ("reading", "c", "c")]
+    with pytest.raises(ValueError, match="neither a Uniform nor a Choice"):
+        one_at_a_time([("x", 0, 1)])
+
+
+def test_pushed_corner_of_carnot_cop_is_the_smallest_and_largest_lift():
+    from mechrepro.sweep import pushed_corner
+
+    swings = _swings(heat_pump.carnot_cop, CARNOT)
+    central = heat_pump.carnot_cop(45.0, 5.0)
+    # the COP is largest for the smallest lift: cold sink, warm source; smallest the other way round
+    assert pushed_corner(swings, CARNOT, "value", math.inf, central) == {"t_sink_celsius": 35.0, "t_source_celsius": 15.0}
+    assert pushed_corner(swings, CARNOT, "value", -math.inf, central) == {"t_sink_celsius": 55.0, "t_source_celsius": -5.0}
+    # a goal the central value already sits at moves nothing; a fixed input is kept as given
+    assert pushed_corner(swings, CARNOT, "value", central, central) == {}
+    assert pushed_corner(swings, CARNOT, "value", math.inf, central, fixed={"t_sink_celsius": 40.0}) == {
+        "t_sink_celsius": 40.0, "t_source_celsius": 15.0}
+    with pytest.raises(ValueError, match="no column 'cop'"):
+        pushed_corner(swings, CARNOT, "cop", 1.0, central)

@@ -443,3 +443,114 @@ def sweep(func: Callable, inputs: Sequence[Uniform | Choice], *, samples: int = 
 
 def _py(v):
     return v.item() if hasattr(v, "item") else v
+
+
+# -- one-at-a-time swings and the pushed corner ----------------------------------------------------------------------
+# (appended: the generic part of the robustness studies of the models, first written for mechrepro.air_engine)
+
+__all__ += ["one_at_a_time", "pushed_corner"]
+
+
+def one_at_a_time(inputs: Sequence[Uniform | Choice]) -> list[tuple[str, str, object]]:
+    """The one-at-a-time settings of declared inputs: each input alone at each end of its range (each other option).
+
+    Evaluated with every other input at its central value, these settings name the input that decides a
+    verdict (the one whose swing moves an output the most), and they are the material of
+    :func:`pushed_corner`.
+
+    Parameters
+    ----------
+    inputs : sequence of Uniform and Choice
+        The declared inputs.
+
+    Returns
+    -------
+    list of tuple
+        ``(input name, label, value)``: the labels are ``"low"`` and ``"high"`` for a :class:`Uniform`, the
+        option's text for each option of a :class:`Choice` other than its central one.
+
+    Examples
+    --------
+    >>> one_at_a_time([Uniform("cd", 0.6, 0.9, "poppet valves"), Choice("p", ("gauge", "absolute"), "not said")])
+    [('cd', 'low', 0.6), ('cd', 'high', 0.9), ('p', 'absolute', 'absolute')]
+    """
+    out = []
+    for i in inputs:
+        if isinstance(i, Choice):
+            out += [(i.name, str(o), o) for o in i.options if o != i.central]
+        elif isinstance(i, Uniform):
+            out += [(i.name, "low", i.low), (i.name, "high", i.high)]
+        else:
+            raise ValueError(f"one_at_a_time: {i!r} is neither a Uniform nor a Choice")
+    return out
+
+
+def pushed_corner(swings: pd.DataFrame, inputs: Sequence[Uniform | Choice], output: str, goal: float,
+                  central: float, *, fixed: Mapping | None = None) -> dict:
+    """The point that pushes every input toward a goal, from one-at-a-time swings.
+
+    A random sample of a box in many dimensions rarely visits its corners. Where neither the sample nor the
+    swings reach a value, this point sets each input to the one-at-a-time setting that came closest to
+    ``goal`` (that beat the central value); evaluated jointly, it tests whether the inputs' effects add up to
+    reach it. For a monotone, additive function it is the corner of the box nearest the goal.
+
+    Parameters
+    ----------
+    swings : pandas.DataFrame
+        One row per setting of :func:`one_at_a_time` (columns ``input``, ``setting`` and the ``output``).
+    inputs : sequence of Uniform and Choice
+        The declared inputs (the values of the settings are taken from them).
+    output : str
+        The output column to push.
+    goal : float
+        The value to push toward; ``-inf`` or ``inf`` to push it as low or as high as it goes.
+    central : float
+        The output at the central choice (a setting counts only if it comes closer than this).
+    fixed : mapping, optional
+        Inputs already set by the caller (not pushed; returned as given).
+
+    Returns
+    -------
+    dict
+        Input name -> value for the inputs that move (the others stay central).
+
+    Raises
+    ------
+    ValueError
+        If ``swings`` lacks the ``output`` column or the ``input``/``setting`` columns.
+
+    Examples
+    --------
+    A linear function of two inputs pushed toward a value above its central one:
+
+    >>> ins = [Uniform("a", 0.0, 1.0, "range"), Uniform("b", 0.0, 1.0, "range")]
+    >>> f = lambda a, b: 2 * a - b
+    >>> rows = [{"input": n, "setting": lab, "y": f(**({"a": 0.5, "b": 0.5} | {n: v}))}
+    ...         for n, lab, v in one_at_a_time(ins)]
+    >>> pushed_corner(pd.DataFrame(rows), ins, "y", 10.0, f(0.5, 0.5))
+    {'a': 1.0, 'b': 0.0}
+    """
+    for col in ("input", "setting", output):
+        if col not in swings.columns:
+            raise ValueError(f"pushed_corner: swings have no column {col!r}")
+    goal = float(goal)
+    corner = dict(fixed or {})
+    settings = {(n, lab): v for n, lab, v in one_at_a_time(inputs)}
+    base = float(central)
+    for i in inputs:
+        if i.name in corner:
+            continue
+        group = swings[swings["input"] == i.name]
+        if not len(group):
+            continue
+        vals = group[output].astype(float)
+        if np.isinf(goal):
+            k = vals.idxmin() if goal < 0 else vals.idxmax()
+            better = vals[k] < base if goal < 0 else vals[k] > base
+        else:
+            dist = (vals - goal).abs()
+            k = dist.idxmin()
+            better = dist[k] < abs(base - goal)
+        if better:
+            corner[i.name] = settings[(i.name, group.loc[k, "setting"])]
+    return corner
