@@ -231,8 +231,8 @@ def clearance_volume(bore, stroke, compression_ratio):
 
     Examples
     --------
-    >>> round(clearance_volume(0.085, 0.088, 10.0) * 1e6, 2)
-    55.48
+    >>> round(clearance_volume(0.085, 0.088, 8.0) * 1e6, 2)
+    71.34
     """
     eps = float(positive("compression_ratio", compression_ratio))
     if not eps > 1:
@@ -263,9 +263,9 @@ def cylinder_volume(crank_angle, bore, stroke, rod_length, clearance):
 
     Examples
     --------
-    >>> vc = clearance_volume(0.085, 0.088, 10.0)
+    >>> vc = clearance_volume(0.085, 0.088, 8.0)
     >>> round(cylinder_volume(math.pi, 0.085, 0.088, 0.16, vc) / vc, 6)
-    10.0
+    8.0
     """
     y = piston_displacement(crank_angle, float(positive("stroke", stroke)) / 2, rod_length)
     vc = float(nonnegative("clearance", clearance))
@@ -384,8 +384,8 @@ def critical_pressure_ratio(kappa: float = KAPPA_AIR) -> float:
 
     Examples
     --------
-    >>> round(critical_pressure_ratio(1.4), 4)  # the paper rounds it to 0.528
-    0.5283
+    >>> round(critical_pressure_ratio(1.3), 4), round(critical_pressure_ratio(1.67), 3)  # a triatomic and a monatomic gas
+    (0.5457, 0.487)
     """
     k = float(positive("kappa", kappa))
     if k <= 1:

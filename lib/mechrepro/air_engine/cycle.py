@@ -169,8 +169,8 @@ class Engine:
     --------
     >>> from dataclasses import replace
     >>> e = Engine()
-    >>> round(e.displacement * 1e3, 3), round(replace(e, clearance_height=0.088 / 9).compression_ratio, 6)
-    (0.499, 10.0)
+    >>> round(e.displacement * 1e3, 3), round(replace(e, clearance_height=0.088 / 7).compression_ratio, 6)
+    (0.499, 8.0)
     """
 
     bore: float = 0.085

@@ -44,7 +44,7 @@ def air_power_figure(statements, *, temperature: float = 293.15, gauge_mpa=(0.3,
 
     Examples
     --------
-    >>> rows = [{"statement": "low", "velocity_m_s": 100, "pressure_MPa": 0.3, "bound_percent": 5, "sense": "below"}]
+    >>> rows = [{"statement": "low", "velocity_m_s": 150, "pressure_MPa": 0.4, "bound_percent": 10, "sense": "below"}]
     >>> air_power_figure(rows).axes[1].get_xlabel()
     'polytropic exponent [-]'
     """
@@ -95,7 +95,7 @@ def fig5_figure(rec: Reconstruction, peak: tuple[float, float] | None = None):
     >>> from pathlib import Path
     >>> from mechrepro.air_engine.paper import PaperTables, reconstruct
     >>> root = Path(__file__).resolve().parents[3]  # the book's root (an editable install)
-    >>> rec = reconstruct(PaperTables.read(root / "data" / "06-four-valve-air-engine", fig5_peak=(3.6, 600.0)))
+    >>> rec = reconstruct(PaperTables.read(root / "data" / "06-four-valve-air-engine", fig5_peak=(3.0, 500.0)))
     >>> fig5_figure(rec).axes[0].get_xlabel()
     'speed [rpm]'
     """
@@ -123,7 +123,7 @@ def fig6_figure(rec: Reconstruction):
     >>> from pathlib import Path
     >>> from mechrepro.air_engine.paper import PaperTables, reconstruct
     >>> root = Path(__file__).resolve().parents[3]  # the book's root (an editable install)
-    >>> rec = reconstruct(PaperTables.read(root / "data" / "06-four-valve-air-engine", fig5_peak=(3.6, 600.0)))
+    >>> rec = reconstruct(PaperTables.read(root / "data" / "06-four-valve-air-engine", fig5_peak=(3.0, 500.0)))
     >>> fig6_figure(rec).axes[0].get_xlabel()
     'supply pressure [MPa]'
     """
@@ -148,7 +148,7 @@ def fig10_figure(rec: Reconstruction, parameters=(("IVC", "deg"), ("EPD", "mm"))
     >>> from pathlib import Path
     >>> from mechrepro.air_engine.paper import PaperTables, reconstruct
     >>> root = Path(__file__).resolve().parents[3]  # the book's root (an editable install)
-    >>> rec = reconstruct(PaperTables.read(root / "data" / "06-four-valve-air-engine", fig5_peak=(3.6, 600.0)))
+    >>> rec = reconstruct(PaperTables.read(root / "data" / "06-four-valve-air-engine", fig5_peak=(3.0, 500.0)))
     >>> fig10_figure(rec).axes[2].get_xlabel()
     'IVC [deg]'
     """
@@ -172,7 +172,7 @@ def spans_figure(rec: Reconstruction):
     >>> from pathlib import Path
     >>> from mechrepro.air_engine.paper import PaperTables, reconstruct
     >>> root = Path(__file__).resolve().parents[3]  # the book's root (an editable install)
-    >>> rec = reconstruct(PaperTables.read(root / "data" / "06-four-valve-air-engine", fig5_peak=(3.6, 600.0)))
+    >>> rec = reconstruct(PaperTables.read(root / "data" / "06-four-valve-air-engine", fig5_peak=(3.0, 500.0)))
     >>> spans_figure(rec).axes[0].get_xlabel()
     'power span [kW]'
     """

@@ -336,9 +336,9 @@ def calibrate_peak(engine: Engine, p_supply: float, target_power: float, target_
 
     Examples
     --------
-    >>> cal = calibrate_peak(Engine(), 2.1e6, 3600.0, 600.0)
+    >>> cal = calibrate_peak(Engine(), 2.1e6, 3000.0, 500.0)
     >>> round(cal.power), abs(cal.slope) < 1e-6, 0.005 < cal.regulator_diameter < 0.02
-    (3600, True, True)
+    (3000, True, True)
     """
     p_target, n0 = float(positive("target_power", target_power)), float(positive("target_speed", target_speed))
     dn = float(positive("speed_step", speed_step))
