@@ -350,7 +350,7 @@ def test_cheap_readings_agree_with_a_full_run(tables, central):
     r = replace(central.readings, gap="peak", fig5_high_rpm=800.0, optimum="grey")
     cheap = replace(central, readings=r).outputs()
     full = ae.reconstruct(tables, central.assumptions, r).outputs()
-    assert cheap == pytest.approx(full)
+    assert cheap == pytest.approx(full, nan_ok=True)  # NaN: an output undefined there (Fig. 9 when two valves stall)
 
 
 def test_claim_outputs_rejects_unknown_inputs(tables):
@@ -429,6 +429,32 @@ def test_the_notes_quote_the_central_reconstruction(root, tables, central):
 def test_reusing_the_calibration_for_fig10_only_changes(tables, central):
     a = replace(central.assumptions, fig10_clearance="table1")
     fast = ae.reconstruct(tables, a, reuse=central).outputs()
-    assert fast == pytest.approx(ae.reconstruct(tables, a).outputs())
+    assert fast == pytest.approx(ae.reconstruct(tables, a).outputs(), nan_ok=True)
     other = replace(central.assumptions, rod_ratio=0.3)  # not Fig. 10 only: no reuse
     assert ae.reconstruct(tables, other, reuse=central).calibration != central.calibration
+
+
+# -- review additions: Mach number, friction consequence, joint Fig. 2 readings --------------------------------------
+
+def test_larger_valves_lower_the_intake_mach_number():
+    from dataclasses import replace
+
+    from mechrepro import air_engine as ae
+
+    small = ae.Engine()
+    large = replace(small, intake_valve_diameter=1.3 * small.intake_valve_diameter,
+                    intake_passage_diameter=1.3 * small.intake_passage_diameter)
+    m_small, m_large = (ae.intake_mach(e, ae.simulate(e, 500, 1.6e6)) for e in (small, large))
+    assert 0 < m_large < m_small <= 1  # more area, smaller pressure drop, slower flow
+
+
+def test_fig2_joint_readings_keep_only_readings_under_which_every_statement_holds():
+    from mechrepro import air_engine as ae
+
+    readings = {"sec1.fig2.low": {"r1": True, "r2": True, "r3": False},
+                "sec1.fig2.high": {"r1": False, "r2": True, "r3": True}}
+    assert ae.fig2_joint_readings(readings) == {"sec1.fig2.low": {"r2": True}, "sec1.fig2.high": {"r2": True}}
+    readings["sec1.fig2.low"]["r2"] = False
+    assert ae.fig2_joint_readings(readings) == {"sec1.fig2.low": {}, "sec1.fig2.high": {}}
+    with pytest.raises(ValueError, match="no 'sec1.fig2"):
+        ae.fig2_joint_readings({"share.low": {}})

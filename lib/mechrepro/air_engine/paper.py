@@ -33,8 +33,8 @@ import pandas as pd
 
 from .. import doe
 from ..validation import nonnegative, positive
-from .components import CAM_END_CONDITIONS, P_ATM, SERIES_RULES
-from .cycle import CycleResult, Engine
+from .components import CAM_END_CONDITIONS, KAPPA_AIR, P_ATM, SERIES_RULES
+from .cycle import CycleResult, Engine, valve_areas
 from .study import (
     Calibration,
     Conditions,
@@ -47,7 +47,7 @@ from .study import (
 
 __all__ = [
     "DESIGN_FIELDS", "Assumptions", "PaperEngines", "PaperTables", "Readings", "Reconstruction", "claim_outputs",
-    "fig9_predictions", "paper_engines", "reading_values", "reconstruct",
+    "fig9_predictions", "friction_consequence", "intake_mach", "paper_engines", "reading_values", "reconstruct",
 ]
 
 MM = 1e-3
@@ -142,8 +142,8 @@ class PaperTables:
         Examples
         --------
         >>> root = Path(__file__).resolve().parents[3]  # the book's root (an editable install)
-        >>> PaperTables.read(root / "data" / "06-four-valve-air-engine", fig5_peak=(3.6, 600.0)).table3["LC"]
-        7.0
+        >>> PaperTables.read(root / "data" / "06-four-valve-air-engine", fig5_peak=(3.0, 500.0)).fig5_peak
+        (3.0, 500.0)
         """
         folder = Path(folder)
 
@@ -179,7 +179,9 @@ class Assumptions:
         ``h_e`` of Eq. (13) [W/(m^2 K)].
     friction_pressure_share, friction_speed_share : float
         Shares of the peak-pressure and piston-speed terms in the friction at the Fig. 5 peak [-] (0, 0: a
-        constant friction mean effective pressure).
+        constant friction mean effective pressure). Default 0.2 and 0.25: the shares of the Chen-Flynn
+        correlation's terms at this engine's 2 MPa peak and 1.8 m/s mean piston speed (Chen and Flynn 1965;
+        Heywood 1988, Sec. 13.6), the form the model's friction takes; the paper prints no friction.
     regulator_rule : str
         How the regulator and the intake valves combine (:data:`~mechrepro.air_engine.components.SERIES_RULES`).
     cam_end : str
@@ -207,8 +209,8 @@ class Assumptions:
     intake_discharge_coefficient: float = 0.8
     exhaust_discharge_coefficient: float = 0.8
     heat_transfer_coefficient: float = 200.0
-    friction_pressure_share: float = 0.0
-    friction_speed_share: float = 0.0
+    friction_pressure_share: float = 0.2
+    friction_speed_share: float = 0.25
     regulator_rule: str = "quadrature"
     cam_end: str = "jerk"
     temperature: float = 293.15
@@ -342,10 +344,12 @@ def paper_engines(tables: PaperTables, assumptions: Assumptions = Assumptions())
     Examples
     --------
     >>> root = Path(__file__).resolve().parents[3]  # the book's root (an editable install)
-    >>> tables = PaperTables.read(root / "data" / "06-four-valve-air-engine", fig5_peak=(3.6, 600.0))
+    >>> tables = PaperTables.read(root / "data" / "06-four-valve-air-engine", fig5_peak=(3.0, 500.0))
     >>> engines = paper_engines(tables)
-    >>> round(engines.fig5.compression_ratio, 6), engines.fig9.intake_valve_diameter, engines.fig10.intake_close_deg
-    (10.0, 0.022, 90.0)
+    >>> bool(np.isclose(engines.fig5.compression_ratio, tables.table1["compression ratio"]))  # Table 1's ratio
+    True
+    >>> engines.fig9.intake_valve_diameter == tables.table2["intake port diameter"] * MM  # Table 2's ports
+    True
     """
     t1, t2, t3, a = tables.table1, tables.table2, tables.table3, assumptions
     bore, stroke = t1["bore"] * MM, t1["stroke"] * MM
@@ -424,6 +428,13 @@ class Reconstruction:
         The model at ``"grey"``, ``"best run"`` and (when Table 7 is given) ``"table 7"``.
     two_valve : CycleResult
         The Fig. 10 engine with one valve of each kind, at the Fig. 10 point.
+    mach : dict
+        Crank-angle mean Mach number of the intake flow while the intake valves are open (isentropic, from the
+        supply-to-cylinder pressure ratio, sonic when choked), ``"four-valve"`` and ``"two-valve"``, at the
+        Fig. 5 supply and peak speed (Sec. 3.6).
+    fig9 : pandas.DataFrame
+        The prototype (Table 2) with four and with two valves at the Fig. 9 speed and both Fig. 9 supplies
+        (index: supply [MPa] as printed; output torques of both engines [N m]).
     """
 
     assumptions: Assumptions
@@ -442,6 +453,8 @@ class Reconstruction:
     at: dict = field(repr=False)
     two_valve: CycleResult = field(repr=False)
     operating: dict = field(repr=False)
+    fig9: pd.DataFrame | None = field(default=None, repr=False)
+    mach: dict | None = field(default=None, repr=False)
 
     # -- Fig. 5 -------------------------------------------------------------------------------------------------------
     def fig5_span(self) -> pd.DataFrame:
@@ -505,6 +518,12 @@ class Reconstruction:
         out["fig5.power_gap"] = self.power_gap()
         ratio = self.power_ratio()
         out["fig5.ratio.min"], out["fig5.ratio.max"] = float(ratio.min()), float(ratio.max())
+        gap = f4["power [kW]"] - f2["power [kW]"]
+        out["sec2.high_speed"] = bool(gap.iloc[-1] > gap.iloc[0])  # the four-valve advantage grows with speed
+        out["aux.high_speed_gain"] = float(gap.iloc[-1] - gap.iloc[0])
+        if self.mach is not None:
+            out["sec3.6.mach"] = bool(self.mach["four-valve"] < self.mach["two-valve"])
+            out["aux.mach_margin"] = float(self.mach["four-valve"] - self.mach["two-valve"])
         eff_gap = f4["efficiency [%]"] - f2["efficiency [%]"]
         out["fig5.efficiency"] = bool((eff_gap > 0).all())
         out["fig5.efficiency_slightly"] = bool((eff_gap > 0).all() and (eff_gap < r.slightly_points).all())
@@ -520,6 +539,13 @@ class Reconstruction:
         out["fig10.ivc.eff70"] = float(ivc.loc[lo_ivc, "efficiency [%]"])
         out["fig10.ivc.eff130"] = float(ivc.loc[hi_ivc, "efficiency [%]"])
         out["fig10.ivc.power_peak"] = float(ivc["power [kW]"].idxmax())
+        # Sec. 4 (a): the efficiency falls over the IVC sweep; efficiency and power rise over the EPD sweep
+        out["aux.ivc_eff_rise"] = float(np.diff(ivc["efficiency [%]"]).max())  # below 0: falls throughout
+        out["aux.epd_eff_fall"] = float(-np.diff(epd["efficiency [%]"]).max())  # below 0: rises throughout
+        out["aux.epd_power_fall"] = float(-np.diff(epd["power [kW]"]).max())
+        out["fig10.ivc.eff_falls"] = out["aux.ivc_eff_rise"] < 0
+        out["fig10.epd.eff_rises"] = out["aux.epd_eff_fall"] < 0
+        out["fig10.epd.power_rises"] = out["aux.epd_power_fall"] < 0
         out["fig10.epd.eff10"] = float(epd.loc[lo_epd, "efficiency [%]"])
         out["fig10.epd.eff16"] = float(epd.loc[hi_epd, "efficiency [%]"])
         out["fig10.epd.power10"] = float(epd.loc[lo_epd, "power [kW]"])
@@ -544,6 +570,11 @@ class Reconstruction:
         best = self.at[r.optimum]
         out["sec6.beats_two_valve"] = bool(best.power > (1 + r.significant_share) * self.two_valve.power)
         out["aux.power_gain"] = float(best.power / self.two_valve.power - 1)  # where "significantly" flips
+        if self.fig9 is not None:  # Fig. 9: four- over two-valve output torque; undefined (NaN) where two valves stall
+            for key, p in (("06", self.operating["fig9_supply_low"]), ("07", self.operating["fig9_supply_high"])):
+                t4, t2 = self.fig9.loc[p, "torque four-valve [N m]"], self.fig9.loc[p, "torque two-valve [N m]"]
+                out[f"fig9.torque_ratio.{key}"] = float(t4 / t2) if t2 > 0 else float("nan")
+                out[f"aux.fig9_two_valve_torque_{key}"] = float(t2)
         cal = self.calibration
         out["aux.regulator_mm"] = cal.regulator_diameter / MM
         out["aux.fmep_kpa"] = cal.fmep / 1e3
@@ -642,11 +673,11 @@ def reconstruct(tables: PaperTables, assumptions: Assumptions = Assumptions(), r
     Examples
     --------
     >>> root = Path(__file__).resolve().parents[3]  # the book's root (an editable install)
-    >>> tables = PaperTables.read(root / "data" / "06-four-valve-air-engine", fig5_peak=(3.6, 600.0))
+    >>> tables = PaperTables.read(root / "data" / "06-four-valve-air-engine", fig5_peak=(3.0, 500.0))
     >>> rec = reconstruct(tables)
     >>> out = rec.outputs()
     >>> round(out["fig5.peak_power"], 3), out["fig5.efficiency"], rec.run_of(rec.optimum())  # calibrated; best run
-    (3.6, True, 16)
+    (3.0, True, 16)
     """
     a, r = assumptions, readings
     cond = Conditions(temperature=a.temperature, steps_per_rev=steps_per_rev)
@@ -654,7 +685,7 @@ def reconstruct(tables: PaperTables, assumptions: Assumptions = Assumptions(), r
     base = paper_engines(tables, a)
     if reuse is not None and replace(reuse.assumptions, **{k: getattr(a, k) for k in _FIG10_ONLY}) == a:
         # only the Fig. 10 engine differs: the calibration and Figs. 5-6 are the same as ``reuse``'s
-        cal, fig5, fig6 = reuse.calibration, reuse.fig5, reuse.fig6
+        cal, fig5, fig6, fig9, mach = reuse.calibration, reuse.fig5, reuse.fig6, reuse.fig9, reuse.mach
         engines = base.with_calibration(cal)
     else:
         p5 = a.absolute(op["fig5_supply"])
@@ -670,6 +701,15 @@ def reconstruct(tables: PaperTables, assumptions: Assumptions = Assumptions(), r
         supplies = np.round(np.linspace(op["fig6_supply_low"], op["fig6_supply_high"], n_p), 6)
         fig6 = pressure_curve(engines.fig5, op["fig6_speed"], [a.absolute(p) for p in supplies], conditions=cond)
         fig6.index = pd.Index(supplies, name="supply [MPa]")
+        two9 = two_valve_engine(engines.fig9, a.two_valve_scale)
+        rows = {}
+        for p in (op["fig9_supply_low"], op["fig9_supply_high"]):
+            r4, r2 = (cond.simulate(e, op["fig9_speed"], a.absolute(p)) for e in (engines.fig9, two9))
+            rows[p] = {"torque four-valve [N m]": r4.torque, "torque two-valve [N m]": r2.torque}
+        fig9 = pd.DataFrame.from_dict(rows, orient="index").rename_axis("supply [MPa]")
+        two5 = two_valve_engine(engines.fig5, a.two_valve_scale)
+        mach = {name: intake_mach(e, cond.simulate(e, speed, p5)) for name, e in (("four-valve", engines.fig5),
+                                                                                 ("two-valve", two5))}
     e10, n10, p10 = engines.fig10, op["fig10_speed"], a.absolute(op["fig10_supply"])
     t3 = tables.table3
     values = {k: np.arange(lo, hi + step / 2, step) for k, (lo, hi, step) in tables.fig10_ranges.items()}
@@ -704,7 +744,97 @@ def reconstruct(tables: PaperTables, assumptions: Assumptions = Assumptions(), r
     two = cond.simulate(two_valve_engine(e10, a.two_valve_scale), n10, p10)
     return Reconstruction(assumptions=a, readings=r, calibration=cal, engines=engines, fig5=fig5, fig6=fig6,
                           fig10=fig10, spans=spans, design=design, responses=responses, grade=grade,
-                          level_grades=level_grades, optima=optima, at=points, two_valve=two, operating=dict(op))
+                          level_grades=level_grades, optima=optima, at=points, two_valve=two, operating=dict(op),
+                          fig9=fig9, mach=mach)
+
+
+def friction_consequence(reconstruction: Reconstruction, fmeps, *, steps_per_rev: int = 360,
+                         speeds_rpm=tuple(range(200, 1201, 100))) -> pd.DataFrame:
+    """The Fig. 5 four-valve power peak if the friction were smaller than the fitted one (same shape, scaled).
+
+    The calibration fits the friction so that the power peaks at the printed speed; this shows what a
+    friction of a given mean effective pressure at the calibration point would give instead, with the
+    fitted regulator kept: where the power peaks and how high.
+
+    Parameters
+    ----------
+    reconstruction : Reconstruction
+        Its calibrated Fig. 5 engine, friction and assumptions are used.
+    fmeps : sequence of float
+        Friction mean effective pressures at the calibration point [Pa].
+    steps_per_rev : int
+        RK4 steps per revolution.
+    speeds_rpm : sequence of float
+        The speed grid [rpm] (the peak is refined by a parabola).
+
+    Returns
+    -------
+    pandas.DataFrame
+        Indexed by ``fmep [kPa]``: ``peak speed [rpm]``, ``peak power [kW]``, ``friction torque [N m]``.
+
+    Examples
+    --------
+    >>> root = Path(__file__).resolve().parents[3]  # the book's root (an editable install)
+    >>> rec = reconstruct(PaperTables.read(root / "data" / "06-four-valve-air-engine", fig5_peak=(3.0, 500.0)))
+    >>> table = friction_consequence(rec, [0.5 * rec.calibration.fmep, rec.calibration.fmep])
+    >>> bool(table["peak speed [rpm]"].iloc[0] > table["peak speed [rpm]"].iloc[1])  # less friction, later peak
+    True
+    """
+    cal, a = reconstruction.calibration, reconstruction.assumptions
+    cond = Conditions(temperature=a.temperature, steps_per_rev=steps_per_rev)
+    p5 = a.absolute(reconstruction.operating["fig5_supply"])
+    speeds = [float(n) for n in speeds_rpm]
+    rows = {}
+    for fmep in fmeps:
+        k = float(nonnegative("fmep", fmep)) / cal.fmep
+        fr = cal.friction
+        e = replace(reconstruction.engines.fig5, friction=type(fr)(constant=fr.constant * k,
+                                                                   per_peak_pressure=fr.per_peak_pressure * k,
+                                                                   per_piston_speed=fr.per_piston_speed * k))
+        curve = speed_curve(e, speeds, p5, conditions=cond)
+        n_peak = _parabolic_peak(curve.index.to_numpy(float), curve["power [kW]"].to_numpy())
+        rows[float(fmep) / 1e3] = {"peak speed [rpm]": n_peak, "peak power [kW]": float(curve["power [kW]"].max()),
+                                   "friction torque [N m]": float(fmep) * e.displacement / (2 * np.pi)}
+    return pd.DataFrame.from_dict(rows, orient="index").rename_axis("fmep [kPa]")
+
+
+def intake_mach(engine, result: CycleResult, kappa: float = KAPPA_AIR) -> float:
+    """Crank-angle mean Mach number of the intake flow while the intake valves are open (Sec. 3.6).
+
+    Isentropic flow through the intake restriction (regulator and valves together) from the supply to the
+    cylinder pressure: ``M = sqrt(2 / (kappa - 1) ((p_s / p)^((kappa - 1) / kappa) - 1))``, 1 where the
+    pressure ratio is critical or below (choked), 0 where the cylinder is above the supply.
+
+    Parameters
+    ----------
+    engine : Engine
+        The engine (for its intake valve areas).
+    result : CycleResult
+        A cycle of that engine.
+    kappa : float
+        Ratio of specific heats [-].
+
+    Returns
+    -------
+    float
+        The mean Mach number [-] over the crank angles where the intake is open.
+
+    Examples
+    --------
+    >>> from mechrepro.air_engine import simulate
+    >>> e = Engine()
+    >>> m = intake_mach(e, simulate(e, 500, 1.6e6))
+    >>> 0 < m <= 1
+    True
+    """
+    k = float(positive("kappa", kappa))
+    a_in, _ = valve_areas(engine, result.phi_deg)
+    open_ = a_in > 0
+    if not open_.any():
+        raise ValueError("intake_mach: the intake never opens")
+    ratio = np.clip(result.p_supply / result.pressure[open_], 1.0, None)
+    m = np.sqrt(2 / (k - 1) * (ratio ** ((k - 1) / k) - 1))
+    return float(np.minimum(m, 1.0).mean())
 
 
 def fig9_predictions(reconstruction: Reconstruction, tables: PaperTables, *, speeds_rpm=(300, 450, 600),
@@ -731,7 +861,7 @@ def fig9_predictions(reconstruction: Reconstruction, tables: PaperTables, *, spe
     Examples
     --------
     >>> root = Path(__file__).resolve().parents[3]  # the book's root (an editable install)
-    >>> tables = PaperTables.read(root / "data" / "06-four-valve-air-engine", fig5_peak=(3.6, 600.0))
+    >>> tables = PaperTables.read(root / "data" / "06-four-valve-air-engine", fig5_peak=(3.0, 500.0))
     >>> fig9 = fig9_predictions(reconstruct(tables), tables, speeds_rpm=[450])
     >>> bool((fig9["indicated torque ratio"] > 1).all())  # four valves let more air in
     True
@@ -784,7 +914,7 @@ def claim_outputs(tables: PaperTables, *, steps_per_rev: int = 360, reuse: Recon
     Examples
     --------
     >>> root = Path(__file__).resolve().parents[3]  # the book's root (an editable install)
-    >>> tables = PaperTables.read(root / "data" / "06-four-valve-air-engine", fig5_peak=(3.6, 600.0))
+    >>> tables = PaperTables.read(root / "data" / "06-four-valve-air-engine", fig5_peak=(3.0, 500.0))
     >>> claim_outputs(tables, pressure_reading="absolute")["fig5.efficiency"]
     True
     """
@@ -808,7 +938,7 @@ def reading_values(reconstructions: Mapping[str, Reconstruction]) -> dict:
     Examples
     --------
     >>> root = Path(__file__).resolve().parents[3]  # the book's root (an editable install)
-    >>> tables = PaperTables.read(root / "data" / "06-four-valve-air-engine", fig5_peak=(3.6, 600.0))
+    >>> tables = PaperTables.read(root / "data" / "06-four-valve-air-engine", fig5_peak=(3.0, 500.0))
     >>> values = reading_values({"gauge": reconstruct(tables)})
     >>> sorted(values["fig5.power_gap"])
     ['gauge, at the peak speed', 'gauge, mean over the span']

@@ -15,42 +15,54 @@ few lines no package offers for a claim-by-claim verdict.
 from __future__ import annotations
 
 from collections.abc import Mapping
-from dataclasses import dataclass, replace
+from dataclasses import dataclass, field, replace
 
 import numpy as np
 import pandas as pd
 
-from ..sweep import Choice, Uniform
+from ..sweep import Choice, Uniform, one_at_a_time, pushed_corner
 from .paper import PaperTables, Reconstruction, claim_outputs
 
-__all__ = ["RobustnessStudy", "robustness_study"]
+__all__ = ["RobustnessStudy", "find_witnesses", "joint_consistency", "robustness_study"]
 
 
 #: readings that change only how outputs are read from the same runs (evaluated without new runs)
 _CHEAP_READINGS = ("fig5_low_rpm", "fig5_high_rpm", "gap", "slightly_points", "significant_share", "optimum",
                    "table6_at", "influence")
-#: predicate claim -> (auxiliary output, its threshold input or None for 1, whether the claim holds when the
-#: auxiliary lies "below" or "above" the threshold)
+#: predicate claim -> (auxiliary output, its threshold input or None for a fixed bound, whether the claim holds
+#: when the auxiliary lies "below" or "above" it); the margin is pushed to the side the printed outcome needs
 _FLIPS = {"fig5.efficiency_slightly": ("aux.efficiency_gap_max", "slightly_points", "below"),
           "sec6.beats_two_valve": ("aux.power_gain", "significant_share", "above"),
-          "fig10.others": ("aux.others_margin", None, "below")}
+          "fig10.others": ("aux.others_margin", None, "below"),
+          "sec2.high_speed": ("aux.high_speed_gain", None, "above"),
+          "sec3.6.mach": ("aux.mach_margin", None, "below"),
+          "fig10.ivc.eff_falls": ("aux.ivc_eff_rise", None, "below"),
+          "fig10.epd.eff_rises": ("aux.epd_eff_fall", None, "below"),
+          "fig10.epd.power_rises": ("aux.epd_power_fall", None, "below")}
+
+
+def _unit(spec: Uniform, x: float) -> float:
+    """Where ``x`` lies in the range of ``spec`` (0 at low, 1 at high; in the logarithm for a log input)."""
+    if spec.log:
+        return (np.log(x) - np.log(spec.low)) / (np.log(spec.high) - np.log(spec.low))
+    return (x - spec.low) / (spec.high - spec.low) if spec.high > spec.low else 0.0
+
+
+def _from_unit(spec: Uniform, u: float) -> float:
+    u = float(np.clip(u, 0.0, 1.0))
+    if spec.log:
+        return float(np.exp(np.log(spec.low) + u * (np.log(spec.high) - np.log(spec.low))))
+    return float(spec.low + u * (spec.high - spec.low))
+
+
+def _py(v):
+    return v.item() if hasattr(v, "item") else v
 
 
 def _fmt(v) -> str:
     if isinstance(v, (bool, np.bool_)):
         return "true" if v else "false"
     return f"{float(v):.4g}"
-
-
-def _settings(inputs) -> list[tuple[str, str, object]]:
-    """One-at-a-time settings: (input name, label, value) for each end of a range and each other option."""
-    out = []
-    for i in inputs:
-        if isinstance(i, Choice):
-            out += [(i.name, str(o), o) for o in i.options if o != i.central]
-        else:
-            out += [(i.name, "low", i.low), (i.name, "high", i.high)]
-    return out
 
 
 def _pool_map(tables, points, *, processes, steps_per_rev, reuse=None):
@@ -88,6 +100,12 @@ class RobustnessStudy:
     pushed : dict
         Output -> (the inputs of the point pushed toward its printed value, the outputs there): each input set
         to the one-at-a-time setting that came closest to the printed value.
+    witnesses : dict
+        Output -> (inputs, outputs) of the evaluated point whose value is nearest its printed value
+        (:func:`find_witnesses`; empty until it is called).
+    joint : dict
+        Label -> (inputs, outputs) of the points that aim at several printed values at once
+        (:func:`joint_consistency`).
     """
 
     inputs: list
@@ -95,17 +113,44 @@ class RobustnessStudy:
     sweep: object
     swings: pd.DataFrame
     pushed: dict
+    witnesses: dict = field(default_factory=dict)
+    joint: dict = field(default_factory=dict)
+
+    def centre(self) -> dict:
+        """The central value of every input."""
+        return {i.name: i.central for i in self.inputs}
+
+    def points(self) -> list[tuple[str, dict, dict]]:
+        """Every evaluated point as ``(kind, inputs, outputs)``: central, samples, swings, pushed, witness, joint
+        (each with the full set of inputs)."""
+        centre = self.centre()
+        names = [i.name for i in self.inputs]
+        outs = list(self.central)
+        pts = [("central", centre, self.central)]
+        for _, row in self.sweep.frame.iterrows():
+            pts.append(("sample", {n: _py(row[n]) for n in names}, {k: row[k] for k in outs if k in row}))
+        settings = {(n, lab): v for n, lab, v in one_at_a_time(self.inputs)}
+        for _, row in self.swings.iterrows():
+            kw = centre | {row["input"]: settings[(row["input"], row["setting"])]}
+            pts.append((f"swing {row['input']} {row['setting']}", kw, {k: row[k] for k in outs if k in row}))
+        pts += [(f"pushed ({k})", centre | kw, o) for k, (kw, o) in self.pushed.items()]  # kw: what moved
+        pts += [(f"witness ({k})", kw, o) for k, (kw, o) in self.witnesses.items()]
+        pts += [(f"joint ({k})", kw, o) for k, (kw, o) in self.joint.items()]
+        return pts
 
     def values(self, output: str) -> np.ndarray:
-        """Every computed value of an output: central, sweep samples, swings and pushed points."""
+        """Every computed value of an output: central, sweep samples, swings, pushed, witness and joint points."""
         vals = [self.central[output], *self.sweep.frame[output], *self.swings[output]]
-        vals += [out[output] for _, out in self.pushed.values()]
+        for group in (self.pushed, self.witnesses, self.joint):
+            vals += [out[output] for _, out in group.values()]
         return np.asarray(vals, dtype=object)
 
     def bounds(self, output: str) -> tuple[float, float]:
-        """Smallest and largest computed value of a numeric output over every evaluated point."""
+        """Smallest and largest computed value of a numeric output over every evaluated point (NaN, where the
+        output is undefined, left out)."""
         x = self.values(output).astype(float)
-        return float(x.min()), float(x.max())
+        x = x[np.isfinite(x)]
+        return (float(x.min()), float(x.max())) if len(x) else (float("nan"), float("nan"))
 
     def robustness(self, output: str):
         """The :class:`~mechrepro.book.claims.Robustness` record of one output over every evaluated point.
@@ -129,9 +174,9 @@ class RobustnessStudy:
                 flips = {name: at if spec.low <= at <= spec.high else None}
             return Robustness(inputs=inputs, readings=readings, samples=len(vals), central=bool(central),
                               fraction=float(np.mean(vals.astype(bool))), flips_at=flips)
-        x = vals.astype(float)
-        return Robustness(inputs=inputs, readings=readings, samples=len(vals), central=float(central),
-                          range=(float(x.min()), float(x.max())))
+        lo, hi = self.bounds(output)
+        return Robustness(inputs=inputs, readings=readings, samples=int(np.isfinite(vals.astype(float)).sum()),
+                          central=float(central), range=(lo, hi))
 
     def check(self, claims, ids, *, readings: Mapping | None = None) -> None:
         """Check the claims ``ids`` of a :class:`~mechrepro.book.claims.Claims` with their central value, their
@@ -154,11 +199,37 @@ class RobustnessStudy:
             top = self.deciding(key, top=1).iloc[0] if key in self.swings else None
             swept = (f"{rob.range[0]:.4g} to {rob.range[1]:.4g}" if rob.range is not None
                      else f"holds in {100 * rob.fraction:.0f} % of {rob.samples}")
-            rows.append({"claim": c.id, "printed": c.published, "ours": _fmt(c.reproduced), "swept": swept,
-                         "status": c.status, "deciding input": None if top is None else top["input"],
-                         "its swing": None if top is None else f"{top['lowest']:.4g} to {top['highest']:.4g}"
-                         + ("" if key == c.id else f" ({key})")})
+            row = {"claim": c.id, "printed": c.published, "ours": _fmt(c.reproduced), "swept": swept,
+                   "status": c.status, "deciding input": None if top is None else top["input"],
+                   "its swing": None if top is None else f"{top['lowest']:.4g} to {top['highest']:.4g}"
+                   + ("" if key == c.id else f" ({key})")}
+            if self.witnesses:
+                row["witness"] = self.witness_text(c.id)
+            rows.append(row)
         return pd.DataFrame(rows)
+
+    def moved(self, kwargs: Mapping, top: int = 3) -> list[tuple[str, object]]:
+        """The ``top`` inputs of a point farthest from their central values (in the unit of their range; a
+        reading other than the central one counts as a full move), as (name, value)."""
+        moves = []
+        for i in self.inputs:
+            v = kwargs[i.name]
+            if isinstance(i, Choice):
+                if v != i.central:
+                    moves.append((1.0, i.name, v))
+            else:
+                d = abs(_unit(i, float(v)) - _unit(i, float(i.central)))
+                if d > 0.02:
+                    moves.append((d, i.name, float(v)))
+        return [(n, v) for _, n, v in sorted(moves, key=lambda m: -m[0])[:top]]
+
+    def witness_text(self, output: str, top: int = 3) -> str:
+        """The witness point of an output in words: its value there and the inputs it moves most."""
+        if output not in self.witnesses:
+            return "none evaluated"
+        kw, out = self.witnesses[output]
+        moved = ", ".join(f"{n} = {_fmt(v) if not isinstance(v, str) else v}" for n, v in self.moved(kw, top))
+        return f"{_fmt(out[output])} at {moved or 'the central choice'}"
 
     def deciding(self, output: str, top: int = 2) -> pd.DataFrame:
         """The inputs whose one-at-a-time swing moves an output the most (input, lowest, highest, swing)."""
@@ -167,6 +238,9 @@ class RobustnessStudy:
         rows = []
         for name, group in sw.groupby("input", sort=False):
             v = np.append(group[output].to_numpy(float), c)
+            v = v[np.isfinite(v)]
+            if not len(v):
+                continue
             rows.append({"input": name, "lowest": v.min(), "highest": v.max(), "swing": v.max() - v.min()})
         return pd.DataFrame(rows).sort_values("swing", ascending=False).head(top).reset_index(drop=True)
 
@@ -220,7 +294,7 @@ def robustness_study(tables: PaperTables, central: Reconstruction, inputs, targe
     A full study takes about 60 model reconstructions (some 20 s on two cores), so this example is not run:
 
     >>> study = robustness_study(tables, reconstruct(tables), unprinted_inputs(),
-    ...                          {"fig5.power_gap": 0.6})  # doctest: +SKIP
+    ...                          {"fig5.power_gap": 1.0})  # doctest: +SKIP
     >>> study.robustness("fig5.power_gap").range  # doctest: +SKIP
     (0.69..., 2.9...)
     """
@@ -232,7 +306,7 @@ def robustness_study(tables: PaperTables, central: Reconstruction, inputs, targe
     base = central.outputs()
     result = sweep(partial(claim_outputs, tables, steps_per_rev=steps_per_rev), inputs, samples=samples, seed=seed,
                    processes=processes)
-    settings = _settings(inputs)
+    settings = one_at_a_time(inputs)
     known = {(n, v): rec.outputs() for (n, v), rec in (alternatives or {}).items()}
     full = [(n, lab, v) for n, lab, v in settings if n not in _CHEAP_READINGS and (n, v) not in known]
     lean = replace(central, fig10={}, design=central.design.iloc[:0])  # what a worker reuses: calibration, Figs. 5-6
@@ -261,30 +335,280 @@ def robustness_study(tables: PaperTables, central: Reconstruction, inputs, targe
         else:
             key, goal = out, float(target)
             seen = np.concatenate([[float(base[out])], result.frame[out].to_numpy(float), swings[out].to_numpy(float)])
-            if seen.min() <= goal <= seen.max():
+            if np.nanmin(seen) <= goal <= np.nanmax(seen):
                 continue  # already reachable: nothing to push
         if isinstance(target, (bool, np.bool_)):
             seen = np.concatenate([[bool(base[out])], result.frame[out].to_numpy(bool), swings[out].to_numpy(bool)])
             if (seen == bool(target)).any():
                 continue
-        for i in inputs:
-            if i.name in corner:
-                continue
-            group = swings[swings["input"] == i.name]
-            vals = group[key].astype(float)
-            if np.isinf(goal):
-                k = vals.idxmin() if goal < 0 else vals.idxmax()
-                better = (vals[k] < base[key]) if goal < 0 else (vals[k] > base[key])
-            else:
-                dist = (vals - goal).abs()
-                k = dist.idxmin() if len(dist) else None
-                better = k is not None and dist[k] < abs(float(base[key]) - goal)
-            if len(vals) and better:
-                label = group.loc[k, "setting"]
-                corner[i.name] = next(v for n, lab, v in settings if n == i.name and lab == label)
+        corner = pushed_corner(swings, inputs, key, goal, float(base[key]), fixed=corner)
         if corner:
             points[out] = corner
     pushed_outs = _pool_map(tables, [centre | p for p in points.values()], processes=processes,
                             steps_per_rev=steps_per_rev)
     pushed = {out: (kw, o) for (out, kw), o in zip(points.items(), pushed_outs, strict=True)}
     return RobustnessStudy(inputs=inputs, central=base, sweep=result, swings=swings, pushed=pushed)
+
+
+def _interpolate(inputs, a: dict, b: dict, t: float) -> dict:
+    """The point a fraction ``t`` of the way from ``a`` to ``b`` (in the unit of each range); a reading is
+    taken from the nearer end."""
+    out = {}
+    for i in inputs:
+        if isinstance(i, Choice):
+            out[i.name] = a[i.name] if t < 0.5 else b[i.name]
+        else:
+            ua, ub = _unit(i, float(a[i.name])), _unit(i, float(b[i.name]))
+            out[i.name] = _from_unit(i, ua + t * (ub - ua))
+    return out
+
+
+def _distance(inputs, a: dict, b: dict) -> float:
+    d = 0.0
+    for i in inputs:
+        if isinstance(i, Choice):
+            d += 0.0 if a[i.name] == b[i.name] else 1.0
+        else:
+            d += (_unit(i, float(a[i.name])) - _unit(i, float(b[i.name]))) ** 2
+    return d
+
+
+def find_witnesses(study: RobustnessStudy, tables: PaperTables, claims, ids, *, iterations: int = 2,
+                   search_inputs: int = 10, processes: int | None = 1, steps_per_rev: int = 360) -> RobustnessStudy:
+    """For each numeric claim, a witness point: swept inputs at which the model gives the printed value.
+
+    Among every point evaluated so far, the one whose value is nearest the printed value is taken when it
+    reproduces it (by the claim's own tolerance). Otherwise, where points lie on both sides of the printed
+    value, the nearest pair in input space (readings counting as a full unit apart) brackets it, and the
+    point interpolated between them (regula falsi, ``iterations`` rounds, the model evaluated at each) is
+    the witness. Where every point lies on one side (a discrepancy candidate), a greedy search starts from
+    the nearest point and moves the ``search_inputs`` inputs that swing the row most, one at a time, to
+    whichever end (option) comes closer; it stops once the printed value is crossed. The pushed corner of
+    :func:`robustness_study` assumes the inputs' effects add up; this search does not, so a verdict of
+    discrepancy does not hinge on that assumption. The nearest point found is the witness either way; the
+    evaluated points widen the swept ranges.
+
+    Parameters
+    ----------
+    study : RobustnessStudy
+        From :func:`robustness_study`; its ``witnesses`` are filled in (and returned).
+    tables : PaperTables
+        The printed inputs.
+    claims : mechrepro.book.claims.Claims
+        For each claim's printed value and tolerance (``claims[cid].matches``).
+    ids : sequence of str
+        The numeric claims to find witnesses for (predicates are skipped).
+    iterations : int
+        Rounds of interpolation.
+    search_inputs : int
+        Inputs moved by the greedy search of a row that no point brackets.
+    processes : int, optional
+        Workers of the local pool.
+    steps_per_rev : int
+        RK4 steps per revolution.
+
+    Returns
+    -------
+    RobustnessStudy
+        The same study, with ``witnesses``.
+
+    Examples
+    --------
+    About one model evaluation per row and round, so not run here:
+
+    >>> study = find_witnesses(study, tables, claims, ["fig10.ivc.eff70"])  # doctest: +SKIP
+    >>> study.witness_text("fig10.ivc.eff70")  # doctest: +SKIP
+    """
+    if int(iterations) < 0:
+        raise ValueError(f"find_witnesses: iterations must be >= 0, got {iterations!r}")
+    ids = [cid for cid in ids if claims[cid].kind == "number" and cid in study.central]
+    pts = [(kw, o) for _, kw, o in study.points()]
+    brackets = {}
+    for cid in ids:
+        target = float(claims.published_value(cid))
+        vals = np.array([float(o[cid]) for _, o in pts])
+        ok = np.isfinite(vals)
+        hits = [k for k in np.flatnonzero(ok) if claims[cid].matches(vals[k])]
+        if hits:
+            k = min(hits, key=lambda k: abs(vals[k] - target))
+            study.witnesses[cid] = pts[k]
+            continue
+        below = [k for k in np.flatnonzero(ok) if vals[k] < target]
+        above = [k for k in np.flatnonzero(ok) if vals[k] > target]
+        if not below or not above:  # every point on one side: a greedy search from the nearest, input by input
+            start = int(np.nanargmin(np.abs(np.where(ok, vals, np.inf) - target)))
+            kw, o = pts[start]
+            for name in study.deciding(cid, top=search_inputs)["input"]:
+                spec = next(i for i in study.inputs if i.name == name)
+                options = ([x for x in spec.options if x != kw[name]] if isinstance(spec, Choice)
+                           else [x for x in (spec.low, spec.high) if not np.isclose(x, float(kw[name]))])
+                trial = [kw | {name: x} for x in options]
+                for tk, to in zip(trial, _pool_map(tables, trial, processes=processes, steps_per_rev=steps_per_rev),
+                                  strict=True):
+                    if np.isfinite(float(to[cid])) and abs(float(to[cid]) - target) < abs(float(o[cid]) - target):
+                        kw, o = tk, to
+                pts.append((kw, o))
+                if claims[cid].matches(o[cid]) or (float(o[cid]) - target) * (vals[start] - target) < 0:
+                    break
+            study.witnesses[cid] = (kw, o)
+            vals = np.array([float(q[cid]) for _, q in pts])
+            ok = np.isfinite(vals)
+            below = [k for k in np.flatnonzero(ok) if vals[k] < target]
+            above = [k for k in np.flatnonzero(ok) if vals[k] > target]
+            if claims[cid].matches(o[cid]) or not below or not above:
+                continue
+        a, b = min(((i, j) for i in below for j in above),
+                   key=lambda ij: (_distance(study.inputs, pts[ij[0]][0], pts[ij[1]][0]),
+                                   abs(vals[ij[0]] - target) + abs(vals[ij[1]] - target)))
+        brackets[cid] = [target, pts[a], pts[b]]
+        nearest = min((a, b), key=lambda k: abs(vals[k] - target))
+        study.witnesses[cid] = pts[nearest]
+    for _ in range(int(iterations)):
+        todo = {cid: br for cid, br in brackets.items() if not claims[cid].matches(study.witnesses[cid][1][cid])}
+        if not todo:
+            break
+        trial = {}
+        for cid, (target, (ka, oa), (kb, ob)) in todo.items():
+            va, vb = float(oa[cid]), float(ob[cid])
+            t = float(np.clip((target - va) / (vb - va), 0.02, 0.98))
+            trial[cid] = _interpolate(study.inputs, ka, kb, t)
+        outs = _pool_map(tables, list(trial.values()), processes=processes, steps_per_rev=steps_per_rev)
+        for (cid, kw), o in zip(trial.items(), outs, strict=True):
+            target, low, high = brackets[cid]
+            v = float(o[cid])
+            if np.isfinite(v):
+                if abs(v - target) < abs(float(study.witnesses[cid][1][cid]) - target):
+                    study.witnesses[cid] = (kw, o)
+                brackets[cid] = [target, (kw, o), high] if v < target else [target, low, (kw, o)]
+    return study
+
+
+def joint_consistency(study: RobustnessStudy, tables: PaperTables, claims, ids, *, rounds: int = 2,
+                      processes: int | None = 1, steps_per_rev: int = 360) -> pd.DataFrame:
+    """Is there one set of the unprinted inputs that reproduces the rows ``ids`` together?
+
+    The one-at-a-time swings give each row's sensitivity to each input (over its range; a reading as the
+    step to each other option). A bounded least-squares fit of that linear model
+    (:func:`scipy.optimize.lsq_linear`; misses relative to the printed values) gives the single point that
+    comes closest to every printed value at once; it is evaluated with the whole model, and refitted
+    ``rounds - 1`` times with the misfit of the linear model corrected by what the evaluation gave. The point
+    is kept in ``study.joint`` (it also widens the swept ranges, being one more plausible point).
+
+    Parameters
+    ----------
+    study : RobustnessStudy
+        From :func:`robustness_study` (its witnesses, if found, are shown beside).
+    tables : PaperTables
+        The printed inputs.
+    claims : mechrepro.book.claims.Claims
+        For each claim's printed value and tolerance.
+    ids : sequence of str
+        Numeric claims.
+    rounds : int
+        Evaluations of the joint point (each after a refit).
+    processes : int, optional
+        Workers of the local pool.
+    steps_per_rev : int
+        RK4 steps per revolution.
+
+    Returns
+    -------
+    pandas.DataFrame
+        One row per claim: printed, central, its own witness, the value at the joint point, whether that
+        reproduces it, and the inputs that pull it against another row (``pulls``: input up/down).
+        ``attrs["point"]`` holds the joint point's inputs and ``attrs["conflicts"]`` a frame of the inputs
+        that rows pull in opposite directions.
+
+    Examples
+    --------
+    A few model evaluations, so not run here:
+
+    >>> table = joint_consistency(study, tables, claims, ["fig10.ivc.eff70", "table6.eff"])  # doctest: +SKIP
+    >>> int(table["reproduced jointly"].sum())  # doctest: +SKIP
+    """
+    from scipy.optimize import lsq_linear
+
+    ids = [cid for cid in ids if claims[cid].kind == "number" and cid in study.central
+           and np.isfinite(float(study.central[cid]))]  # a row undefined at the central choice has no slope there
+    if not ids:
+        raise ValueError("joint_consistency: no numeric claim among ids")
+    if int(rounds) < 1:
+        raise ValueError(f"joint_consistency: rounds must be >= 1, got {rounds!r}")
+    target = np.array([float(claims.published_value(c)) for c in ids])
+    central = np.array([float(study.central[c]) for c in ids])
+    scale = np.maximum(np.abs(target), 1e-12)
+    centre = study.centre()
+    settings = one_at_a_time(study.inputs)
+    sw = study.swings
+    cols, bounds_lo, bounds_hi, x0, names = [], [], [], [], []
+    for i in study.inputs:
+        rows = sw[sw["input"] == i.name]
+        if isinstance(i, Uniform):
+            lo = rows[rows["setting"] == "low"]
+            hi = rows[rows["setting"] == "high"]
+            if not len(lo) or not len(hi):
+                continue
+            g = np.array([float(hi[c].iloc[0]) - float(lo[c].iloc[0]) for c in ids])
+            cols.append(np.nan_to_num(g)), names.append((i.name, None))
+            bounds_lo.append(0.0), bounds_hi.append(1.0), x0.append(_unit(i, float(i.central)))
+        else:
+            for n, lab, v in settings:
+                r = rows[rows["setting"] == lab] if n == i.name else rows.iloc[:0]
+                if len(r):
+                    g = np.array([float(r[c].iloc[0]) - float(study.central[c]) for c in ids])
+                    cols.append(np.nan_to_num(g)), names.append((i.name, v))
+                    bounds_lo.append(0.0), bounds_hi.append(1.0), x0.append(0.0)
+    G = np.array(cols).T / scale[:, None]
+    x0 = np.array(x0)
+    shift = np.zeros(len(ids))
+    best = None
+    for k in range(int(rounds)):
+        b = (target - central - shift) / scale + G @ x0
+        fit = lsq_linear(G, b, bounds=(np.array(bounds_lo), np.array(bounds_hi)))
+        point = dict(centre)
+        chosen = {}
+        for (name, option), x in zip(names, fit.x, strict=True):
+            spec = next(i for i in study.inputs if i.name == name)
+            if option is None:
+                point[name] = _from_unit(spec, x)
+            elif x > 0.5 and x > chosen.get(name, (0.0, None))[0]:
+                chosen[name] = (x, option)
+        point |= {n: o for n, (_, o) in chosen.items()}
+        out = _pool_map(tables, [point], processes=processes, steps_per_rev=steps_per_rev)[0]
+        got = np.array([float(out[c]) for c in ids])
+        xs = np.array([(_unit(next(i for i in study.inputs if i.name == n), float(point[n])) if o is None
+                        else float(point[n] == o)) for n, o in names])
+        shift = np.nan_to_num(got - (central + (G * scale[:, None]) @ (xs - x0)))  # what the linear model missed
+        miss = float(np.nansum(((got - target) / scale) ** 2))
+        study.joint[f"round {k + 1}"] = (point, out)
+        if best is None or miss < best[0]:
+            best = (miss, point, out)
+    _, point, out = best
+    # which inputs the rows pull in opposite directions (from the swings: toward each row's printed value)
+    need = (target - central) / scale
+    pulls = {c: [] for c in ids}
+    conflicts = []
+    for (name, option), g in zip(names, G.T, strict=True):
+        if option is not None:
+            continue
+        spec = next(i for i in study.inputs if i.name == name)
+        strong = np.abs(g) > 0.25 * np.abs(need)
+        up = [c for c, s, gi, ni in zip(ids, strong, g, need, strict=True) if s and gi * ni > 0]
+        down = [c for c, s, gi, ni in zip(ids, strong, g, need, strict=True) if s and gi * ni < 0]
+        for c in up:
+            pulls[c].append(f"{name} up")
+        for c in down:
+            pulls[c].append(f"{name} down")
+        if up and down:
+            conflicts.append({"input": name, "central": _fmt(spec.central), "at the joint point": _fmt(point[name]),
+                              "rows wanting it higher": ", ".join(up), "rows wanting it lower": ", ".join(down)})
+    table = pd.DataFrame({"claim": ids, "printed": [claims[c].published for c in ids],
+                          "central": [_fmt(v) for v in central],
+                          "own witness": [study.witness_text(c) for c in ids],
+                          "joint point": [_fmt(out[c]) for c in ids],
+                          "reproduced jointly": [bool(claims[c].matches(out[c])) for c in ids],
+                          "pulls": ["; ".join(pulls[c]) for c in ids]})
+    table.attrs["point"] = point
+    table.attrs["moved"] = study.moved(point, top=len(study.inputs))
+    table.attrs["conflicts"] = pd.DataFrame(conflicts)
+    return table

@@ -56,12 +56,15 @@ def unprinted_inputs(assumptions: Assumptions | None = None, readings: Readings 
                 "piston speed and 0.5-3 MPa cylinder pressure (about 110-470 W/(m2 K))", central=a.heat_transfer_coefficient,
                 log=True),
         Uniform("friction_pressure_share", 0.0, 0.5, "share of a peak-pressure term in the friction at the Fig. 5 "
-                "peak (Chen-Flynn form; ring loading): Chen-Flynn coefficients give about 0.2 at 2 MPa peak, and the "
-                "fitted friction also absorbs pressure-dependent losses (leakage); 0 = constant fmep",
+                "peak (Chen-Flynn form; ring loading): centred on the about 0.2 that Chen-Flynn coefficients give at 2 MPa "
+                "peak (Chen and Flynn 1965; Heywood 1988, Sec. 13.6: our source, the paper prints no friction and its "
+                "ref. [20] is not in our text); 0 = constant fmep; up to 0.5 as the fit also absorbs pressure-"
+                "dependent losses (leakage)",
                 central=a.friction_pressure_share),
         Uniform("friction_speed_share", 0.0, 0.5, "share of a piston-speed term in the friction at the Fig. 5 peak "
-                "(Chen-Flynn form): about 0.25 at 1.8 m/s with Chen-Flynn coefficients; lowered where the Fig. 5 "
-                "peak cannot be reached with it (the calibration then has no solution)",
+                "(Chen-Flynn form): centred on the about 0.25 of Chen-Flynn coefficients at 1.8 m/s (same sources; Sec. "
+                "3.7 names ring friction and oil viscosity, a speed-dependent part); 0 to 0.5, lowered where the "
+                "Fig. 5 peak cannot be reached with it (the calibration then has no solution)",
                 central=a.friction_speed_share),
         Choice("regulator_rule", ("quadrature", "cubic", "min"), "how the regulator (which the paper says limits "
                "the intake) and the intake valves combine in series: effective areas in quadrature (JIS B 8390), "
@@ -134,10 +137,10 @@ def fig2_outputs(statements, *, temperature: float = 293.15, pressure_reading: s
 
     Examples
     --------
-    >>> rows = [{"statement": "low", "velocity_m_s": 100, "pressure_MPa": 0.3, "bound_percent": 5, "sense": "below"}]
+    >>> rows = [{"statement": "low", "velocity_m_s": 150, "pressure_MPa": 0.4, "bound_percent": 10, "sense": "below"}]
     >>> out = fig2_outputs(rows)
     >>> out["sec1.fig2.low"], round(out["share.low"], 2)
-    (True, 4.14)
+    (True, 7.71)
     """
     out = {}
     for s in statements:
@@ -176,9 +179,9 @@ def fig2_temperature_window(statements, *, pressure_reading: str, relative_to: s
 
     Examples
     --------
-    >>> rows = [{"statement": "low", "velocity_m_s": 100, "pressure_MPa": 0.3, "bound_percent": 5, "sense": "below"}]
-    >>> round(fig2_temperature_window(rows, pressure_reading="gauge", relative_to="total")[0])  # holds above 240 K
-    240
+    >>> rows = [{"statement": "low", "velocity_m_s": 150, "pressure_MPa": 0.4, "bound_percent": 10, "sense": "below"}]
+    >>> round(fig2_temperature_window(rows, pressure_reading="gauge", relative_to="total")[0])  # holds above 221 K
+    221
     """
     lo, hi = 150.0, 450.0
     for s in statements:
@@ -233,7 +236,7 @@ def clearance_outputs(tables: PaperTables, *, extra_clearance_cm3: float = 0.0) 
     --------
     >>> from pathlib import Path
     >>> root = Path(__file__).resolve().parents[3]  # the book's root (an editable install)
-    >>> tables = PaperTables.read(root / "data" / "06-four-valve-air-engine", fig5_peak=(3.6, 600.0))
+    >>> tables = PaperTables.read(root / "data" / "06-four-valve-air-engine", fig5_peak=(3.0, 500.0))
     >>> round(clearance_outputs(tables)["table1.compression_ratio"], 2)  # a flat head 7 mm high
     13.57
     """
@@ -283,7 +286,7 @@ def fig2_readings(statements, *, temperature: float = 293.15) -> tuple[dict, dic
 
     Examples
     --------
-    >>> rows = [{"statement": "low", "velocity_m_s": 100, "pressure_MPa": 0.3, "bound_percent": 5, "sense": "below"}]
+    >>> rows = [{"statement": "low", "velocity_m_s": 150, "pressure_MPa": 0.4, "bound_percent": 8, "sense": "below"}]
     >>> readings, windows = fig2_readings(rows)
     >>> readings["sec1.fig2.low"]["gauge, share of the sum"], readings["sec1.fig2.low"]["absolute, share of the sum"]
     (True, False)
@@ -296,3 +299,36 @@ def fig2_readings(statements, *, temperature: float = 293.15) -> tuple[dict, dic
             readings.setdefault(key, {})[label] = value
         windows[label] = fig2_temperature_window(statements, pressure_reading=pressure, relative_to=relative)
     return readings, windows
+
+
+__all__ += ["fig2_joint_readings"]
+
+
+def fig2_joint_readings(readings: dict) -> dict:
+    """The readings of :func:`fig2_readings` under which every Fig. 2 statement holds at once, per statement.
+
+    The two Fig. 2 statements are one passage of the paper: a reading that makes one of them hold and the
+    other fail cannot reproduce the first while another reading reproduces the second (two rows would
+    contradict each other). Only readings that make all of them hold are offered to the rows.
+
+    Parameters
+    ----------
+    readings : dict
+        The first element of :func:`fig2_readings`: ``"sec1.fig2.<statement>"`` -> {reading: holds}.
+
+    Returns
+    -------
+    dict
+        ``"sec1.fig2.<statement>"`` -> {reading: True} for the joint readings (empty dicts when there is none).
+
+    Examples
+    --------
+    >>> fig2_joint_readings({"sec1.fig2.low": {"a": True, "b": True}, "sec1.fig2.high": {"a": False, "b": True}})
+    {'sec1.fig2.low': {'b': True}, 'sec1.fig2.high': {'b': True}}
+    """
+    rows = [k for k in readings if k.startswith("sec1.fig2.")]
+    if not rows:
+        raise ValueError("fig2_joint_readings: no 'sec1.fig2.<statement>' entry in readings")
+    labels = set.intersection(*(set(readings[k]) for k in rows))
+    joint = [lab for lab in readings[rows[0]] if lab in labels and all(bool(readings[k][lab]) for k in rows)]
+    return {k: {lab: readings[k][lab] for lab in joint} for k in rows}
