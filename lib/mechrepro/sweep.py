@@ -50,7 +50,7 @@ import pandas as pd
 from scipy.stats import qmc
 
 __all__ = ["SCHEDULER_ENV", "Choice", "SweepPlan", "SweepResult", "Uniform", "central_readings", "deciding_inputs",
-           "sweep", "sweep_plans", "within_threshold"]
+           "one_at_a_time", "pushed_corner", "sweep", "sweep_plans", "within_threshold"]
 
 #: the environment variable naming a Dask scheduler address (used when ``scheduler`` is not given)
 SCHEDULER_ENV = "MECHREPRO_SCHEDULER"
@@ -644,7 +644,6 @@ def _py(v):
 # -- one-at-a-time swings and the pushed corner ----------------------------------------------------------------------
 # (appended: the generic part of the robustness studies of the models, first written for mechrepro.air_engine)
 
-__all__ += ["one_at_a_time", "pushed_corner"]
 
 
 def one_at_a_time(inputs: Sequence[Uniform | Choice]) -> list[tuple[str, str, object]]:
