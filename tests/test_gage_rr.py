@@ -392,3 +392,52 @@ def test_summary_cells_are_formatted_and_escaped():
     assert "e+" not in anova.loc["Total", "SS"] and "," in anova.loc["Total", "SS"]
     assert "&lt; 0.001" in res.summary().as_html()
     assert repr(res.summary()) == res.summary().as_text()
+
+
+def _two_operator_study(rng, scale_b=1.0, part_sd=3.0, n_parts=8, n_rep=3):
+    """Parts with different true values, each operator measuring its own specimens; operator B's
+    measurement noise scaled by ``scale_b``."""
+    rows = []
+    for op, scale in (("A", 1.0), ("B", scale_b)):
+        for p in range(n_parts):
+            true = 10.0 + part_sd * p
+            rows += [(op, p, true + scale * e) for e in rng.standard_normal(n_rep)]
+    return pd.DataFrame(rows, columns=["op", "part", "y"])
+
+
+def test_mean_difference_pvalues_are_one_way_anovas():
+    data = _two_operator_study(np.random.default_rng(3))
+    p = gage_rr.mean_difference_pvalues(data, part="part", operator="op", response="y")
+    for op, group in data.groupby("op"):  # the same as scipy's one-way ANOVA of each operator's parts
+        assert p[op] == pytest.approx(stats.f_oneway(*[g.y for _, g in group.groupby("part")]).pvalue)
+    assert (p < 1e-6).all()  # parts 3 units apart with unit noise: unmistakable
+    across = gage_rr.mean_difference_pvalues(data, part="part", operator="op", response="y", within="part")
+    assert len(across) == 8 and (across > 1e-3).all()  # no operator effect was put in
+    assert gage_rr.all_rejected({"parts": p, "ops": across}, reading="parts", alpha=0.01)
+    assert not gage_rr.all_rejected({"parts": p, "ops": across}, reading="ops", alpha=0.10)
+    with pytest.raises(ValueError, match="within must be"):
+        gage_rr.mean_difference_pvalues(data, part="part", operator="op", response="y", within="x")
+
+
+def test_spread_comparison_finds_the_noisier_operator():
+    rng = np.random.default_rng(5)
+    data = _two_operator_study(rng, scale_b=4.0, n_rep=5)
+    within = gage_rr.spread_comparison(data, part="part", operator="op", response="y")
+    # the pooled within-part SD is the repeatability of repeatability_by_operator
+    pooled = gage_rr.repeatability_by_operator(data, part="part", operator="op", response="y")
+    assert np.allclose(within["sd"].to_numpy(), pooled.to_numpy())
+    assert within["sd"]["B"] / within["sd"]["A"] == pytest.approx(4.0, rel=0.4) and within["p"] < 0.01
+    comps = {"within-part deviations": within,
+             "all outcomes": gage_rr.spread_comparison(data, part="part", operator="op", response="y",
+                                                       spread="all outcomes")}
+    assert gage_rr.more_homogeneous(comps, spread="within-part deviations", alpha=0.05, operator="A")
+    assert not gage_rr.more_homogeneous(comps, spread="within-part deviations", alpha=0.05, operator="B")
+    # the outcomes as a whole are dominated by the parts (range 21 units), which hides the noise
+    assert comps["all outcomes"]["p"] > within["p"]
+    # equal noise: a shift or scale of the whole study changes nothing
+    same = _two_operator_study(np.random.default_rng(6))
+    p1 = gage_rr.spread_comparison(same, part="part", operator="op", response="y")["p"]
+    p2 = gage_rr.spread_comparison(same.assign(y=3.0 * same.y + 7.0), part="part", operator="op", response="y")["p"]
+    assert p1 == pytest.approx(p2)
+    with pytest.raises(ValueError, match="unknown spread"):
+        gage_rr.spread_comparison(data, part="part", operator="op", response="y", spread="x")

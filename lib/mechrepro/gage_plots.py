@@ -15,7 +15,7 @@ import pandas as pd
 
 from .gage_rr import RangeChart
 
-__all__ = ["OPERATOR_MARKERS", "boxplot_by", "by_part", "r_chart", "run_chart"]
+__all__ = ["OPERATOR_MARKERS", "boxplot_by", "by_part", "operator_figures", "r_chart", "run_chart"]
 
 #: marker of each operator, in order of appearance
 OPERATOR_MARKERS = ("o", "s", "^", "D", "v", "P")
@@ -23,13 +23,14 @@ OPERATOR_MARKERS = ("o", "s", "^", "D", "v", "P")
 _SMALL = 9  # points: the smallest text on a chart
 
 
-def by_part(ax: plt.Axes, data: pd.DataFrame, *, part: str, operator: str, response: str, ylabel: str) -> plt.Axes:
+def by_part(ax: plt.Axes | None, data: pd.DataFrame, *, part: str, operator: str, response: str,
+            ylabel: str) -> plt.Axes:
     """Every measurement by part, one marker per operator, with the part means joined.
 
     Parameters
     ----------
-    ax : matplotlib.axes.Axes
-        Where to draw.
+    ax : matplotlib.axes.Axes or None
+        Where to draw (``None``: on a new figure, ``ax.figure``).
     data : pandas.DataFrame
         One row per measurement.
     part, operator, response : str
@@ -54,6 +55,7 @@ def by_part(ax: plt.Axes, data: pd.DataFrame, *, part: str, operator: str, respo
     >>> [t.get_text() for t in ax.get_legend().get_texts()]
     ['machine 1', 'machine 2']
     """
+    ax = plt.figure().gca() if ax is None else ax
     parts = sorted(data[part].unique())
     ops = list(dict.fromkeys(data[operator]))
     width = 0.25
@@ -218,3 +220,45 @@ def run_chart(ax: plt.Axes, data: pd.DataFrame, *, part: str, operator: str, rep
     ax.legend(fontsize=_SMALL)
     ax.grid(alpha=0.3)
     return ax
+
+
+def operator_figures(data: pd.DataFrame, *, part: str, operator: str, replicate: str,
+                     labels: dict[str, str]) -> tuple[plt.Figure, plt.Figure]:
+    """Boxplots per operator and gage run charts, one panel per response (the paper's Figs. 11 and 12).
+
+    Parameters
+    ----------
+    data : pandas.DataFrame
+        One row per measurement.
+    part, operator, replicate : str
+        Column names.
+    labels : dict of str to str
+        Response column -> axis label with its unit, in panel order.
+
+    Returns
+    -------
+    (matplotlib.figure.Figure, matplotlib.figure.Figure)
+        The boxplots (panels side by side) and the run charts (panels stacked).
+
+    Examples
+    --------
+    >>> import matplotlib
+    >>> matplotlib.use("Agg")
+    >>> import pandas as pd
+    >>> data = pd.DataFrame({"part": [1, 1, 2, 2] * 2, "machine": [1] * 4 + [2] * 4, "rep": [1, 2] * 4,
+    ...                      "US": [1.0, 1.2, 3.0, 3.1, 2.0, 2.2, 4.0, 3.8]})
+    >>> boxes, runs = operator_figures(data, part="part", operator="machine", replicate="rep",
+    ...                                labels={"US": "US [mm]"})
+    >>> [ax.get_ylabel() for ax in boxes.axes + runs.axes]
+    ['US [mm]', 'US [mm]']
+    """
+    if not labels:
+        raise ValueError("labels: give at least one response column and its axis label")
+    n = len(labels)
+    boxes, axes = plt.subplots(1, n, figsize=(7.0, 3.4), layout="constrained", squeeze=False)
+    for ax, (y, label) in zip(axes[0], labels.items(), strict=True):
+        boxplot_by(ax, data, by=operator, response=y, ylabel=label)
+    runs, axes = plt.subplots(n, 1, figsize=(7.0, 3.2 * n), layout="constrained", squeeze=False)
+    for ax, (y, label) in zip(axes[:, 0], labels.items(), strict=True):
+        run_chart(ax, data, part=part, operator=operator, replicate=replicate, response=y, ylabel=label)
+    return boxes, runs

@@ -56,11 +56,12 @@ from scipy import stats
 from .validation import finite, positive
 
 __all__ = [
-    "AIAG_LIMITS", "ANOVA_COLUMNS", "COMPONENT_COLUMNS", "RANGE_CHART_CONSTANTS", "RANGE_D2",
-    "GageRRResult", "GageRRSummary", "RangeChart",
-    "classify_grr", "compare_repeatability", "crossed_gage_rr", "crossed_gage_rr_array", "iqr_outliers", "nested_gage_rr",
+    "AIAG_LIMITS", "ANOVA_COLUMNS", "COMPONENT_COLUMNS", "MEAN_READINGS", "RANGE_CHART_CONSTANTS", "RANGE_D2",
+    "SPREAD_READINGS", "GageRRResult", "GageRRSummary", "OperatorComparison", "RangeChart",
+    "all_rejected", "classify_grr", "compare_operators", "compare_repeatability", "crossed_gage_rr", "crossed_gage_rr_array",
+    "iqr_outliers", "mean_difference_pvalues", "more_homogeneous", "nested_gage_rr",
     "nested_gage_rr_array", "number_of_distinct_categories", "range_chart", "range_chart_limits",
-    "repeatability_by_operator", "significance",
+    "repeatability_by_operator", "significance", "spread_comparison",
 ]
 
 #: AIAG guideline for % study variation of the measurement system (Table 1 of
@@ -1097,6 +1098,246 @@ def compare_repeatability(data: pd.DataFrame, *, part: str, operator: str, respo
                         "p_worse": stats.f.sf(ratio, dof, rest_dof)})
     out.index.name = operator
     return out
+
+
+#: readings of "different averages for each part" (:func:`mean_difference_pvalues`): the group whose means are
+#: compared, within each level of the other label
+MEAN_READINGS = {"parts within each operator": "operator", "operators within each part": "part"}
+#: readings of "more homogeneous outcomes" (:func:`spread_comparison`)
+SPREAD_READINGS = ("within-part deviations", "all outcomes")
+
+
+def mean_difference_pvalues(data: pd.DataFrame, *, part: str, operator: str, response: str,
+                            within: str = "operator") -> pd.Series:
+    """p-values of one-way ANOVAs of the group means, within each operator or within each part.
+
+    ``within="operator"``: for each operator, do its parts have different
+    means (response on ``part``)? ``within="part"``: for each part label, do
+    the operators' means differ (response on ``operator``; in a nested study,
+    the operators' specimens of the same setting)? Each test is the F test of
+    ``statsmodels.formula.api.ols`` + ``statsmodels.stats.anova.anova_lm``.
+
+    Parameters
+    ----------
+    data : pandas.DataFrame
+        One row per measurement.
+    part, operator, response : str
+        Column names.
+    within : {"operator", "part"}
+        The label held fixed in each test.
+
+    Returns
+    -------
+    pandas.Series
+        The p-value [-] of each test, indexed by the level held fixed.
+
+    Raises
+    ------
+    ValueError
+        For an unknown ``within``, bad data (as :func:`nested_gage_rr`), or a
+        level with fewer than two groups to compare.
+
+    Examples
+    --------
+    >>> import pandas as pd
+    >>> data = pd.DataFrame({"op": ["A"] * 6 + ["B"] * 6, "part": [1, 1, 1, 2, 2, 2] * 2,
+    ...                      "y": [1.0, 1.1, 0.9, 3.0, 3.1, 2.9, 1.0, 1.2, 0.8, 3.2, 2.8, 3.0]})
+    >>> p = mean_difference_pvalues(data, part="part", operator="op", response="y")
+    >>> bool((p < 0.001).all())
+    True
+    >>> mean_difference_pvalues(data, part="part", operator="op", response="y", within="part").round(3).tolist()
+    [1.0, 1.0]
+    """
+    import statsmodels.formula.api as smf
+    from statsmodels.stats.anova import anova_lm
+
+    if within not in ("operator", "part"):
+        raise ValueError(f"within must be 'operator' or 'part', got {within!r}")
+    df = _validate_frame(data, {"operator": operator, "part": part}, response)
+    factor = "part" if within == "operator" else "operator"
+    out = {}
+    for level, group in df.groupby(within, sort=False):
+        if group[factor].nunique() < 2:
+            raise ValueError(f"{within} {level!r} has one {factor} only; nothing to compare")
+        table = anova_lm(smf.ols(f"y ~ C({factor})", data=group).fit())
+        out[level] = float(table["PR(>F)"].iloc[0])
+    return pd.Series(out, name="p").rename_axis(within)
+
+
+def all_rejected(pvalues: Mapping[str, pd.Series], *, reading: str, alpha: float) -> bool:
+    """Whether every test of one reading rejects its null hypothesis at level ``alpha``.
+
+    A predicate for :func:`mechrepro.sweep.sweep` over ``alpha`` and the readings:
+    compute the p-values once (:func:`mean_difference_pvalues`), sweep this.
+
+    Parameters
+    ----------
+    pvalues : mapping of str to array_like
+        The p-values of each reading.
+    reading : str
+        A key of ``pvalues``.
+    alpha : float
+        Significance level, 0 < alpha < 1.
+
+    Examples
+    --------
+    >>> all_rejected({"a": [0.001, 0.02], "b": [0.3]}, reading="a", alpha=0.05)
+    True
+    """
+    a = float(alpha)
+    if not 0.0 < a < 1.0:
+        raise ValueError(f"alpha must lie strictly between 0 and 1, got {alpha!r}")
+    if reading not in pvalues:
+        raise ValueError(f"unknown reading {reading!r}; expected one of {', '.join(pvalues)}")
+    return bool(np.all(np.asarray(pvalues[reading], dtype=float) < a))
+
+
+def spread_comparison(data: pd.DataFrame, *, part: str, operator: str, response: str,
+                      spread: str = SPREAD_READINGS[0]) -> dict:
+    """Each operator's spread and the Brown-Forsythe test of equal spreads.
+
+    The spread is that of the deviations of each measurement from its own
+    part's mean (``"within-part deviations"``: how closely an operator's
+    replicates agree, what a gage run chart shows part by part) or of the
+    operator's outcomes as they are (``"all outcomes"``, part differences
+    included). Equal spreads are tested with Levene's test centred on the
+    group medians (the Brown-Forsythe variant, ``scipy.stats.levene(...,
+    center="median")``), which keeps its level for non-normal data and
+    outliers, where Bartlett's test does not.
+
+    Parameters
+    ----------
+    data : pandas.DataFrame
+        One row per measurement.
+    part, operator, response : str
+        Column names.
+    spread : str
+        One of :data:`SPREAD_READINGS`.
+
+    Returns
+    -------
+    dict
+        ``sd``: pandas.Series, each operator's standard deviation (unit of the
+        response; for within-part deviations pooled with the parts' degrees of
+        freedom); ``p``: the two-sided p-value of the test [-].
+
+    Examples
+    --------
+    >>> import pandas as pd
+    >>> data = pd.DataFrame({"op": ["A"] * 8 + ["B"] * 8, "part": [1, 1, 2, 2, 3, 3, 4, 4] * 2,
+    ...                      "y": [1.0, 1.1, 2.0, 2.1, 3.0, 2.9, 4.0, 4.1,
+    ...                            1.0, 2.0, 2.0, 1.0, 3.0, 4.0, 4.0, 3.0]})
+    >>> out = spread_comparison(data, part="part", operator="op", response="y")
+    >>> out["sd"].round(4).tolist(), bool(out["p"] < 0.01)
+    ([0.0707, 0.7071], True)
+    """
+    if spread not in SPREAD_READINGS:
+        raise ValueError(f"unknown spread {spread!r}; expected one of {SPREAD_READINGS}")
+    df = _validate_frame(data, {"operator": operator, "part": part}, response)
+    if spread == SPREAD_READINGS[0]:
+        _replicate_count(df, ["operator", "part"], "part")
+        y = df["y"] - df.groupby(["operator", "part"], sort=False)["y"].transform("mean")
+        dof = (df.groupby(["operator", "part"], sort=False).size() - 1).groupby(level=0, sort=False).sum()
+        sd = np.sqrt((y**2).groupby(df["operator"], sort=False).sum() / dof)
+    else:
+        y = df["y"]
+        sd = y.groupby(df["operator"], sort=False).std(ddof=1)
+    groups = [g.to_numpy() for _, g in y.groupby(df["operator"], sort=False)]
+    if len(groups) < 2:
+        raise ValueError("spread_comparison needs at least two operators")
+    return {"sd": sd.rename_axis(operator).rename(response), "p": float(stats.levene(*groups, center="median").pvalue)}
+
+
+def more_homogeneous(comparisons: Mapping[str, dict], *, spread: str, alpha: float, operator) -> bool:
+    """Whether ``operator`` has the smallest spread and the test rejects equal spreads at ``alpha``.
+
+    A predicate for :func:`mechrepro.sweep.sweep` over ``alpha`` and the
+    readings of :func:`spread_comparison` (computed once, keyed by reading).
+
+    Examples
+    --------
+    >>> import pandas as pd
+    >>> comp = {"all outcomes": {"sd": pd.Series({1: 2.0, 2: 1.0}), "p": 0.01}}
+    >>> more_homogeneous(comp, spread="all outcomes", alpha=0.05, operator=2)
+    True
+    """
+    a = float(alpha)
+    if not 0.0 < a < 1.0:
+        raise ValueError(f"alpha must lie strictly between 0 and 1, got {alpha!r}")
+    if spread not in comparisons:
+        raise ValueError(f"unknown spread {spread!r}; expected one of {', '.join(comparisons)}")
+    c = comparisons[spread]
+    if operator not in c["sd"].index:
+        raise ValueError(f"unknown operator {operator!r}")
+    return bool(c["sd"].idxmin() == operator and c["p"] < a)
+
+
+@dataclass(frozen=True)
+class OperatorComparison:
+    """The tests of :func:`compare_operators`, by response and reading.
+
+    Attributes
+    ----------
+    means : dict
+        ``means[response][reading]``: the p-values of :func:`mean_difference_pvalues`
+        under each of :data:`MEAN_READINGS`.
+    spreads : dict
+        ``spreads[response][reading]``: the result of :func:`spread_comparison`
+        under each of :data:`SPREAD_READINGS`.
+    """
+
+    means: dict
+    spreads: dict
+
+    def spread_frame(self) -> pd.DataFrame:
+        """One row per (response, spread reading): each operator's SD and the test's p-value."""
+        rows = {(y, s): {**{f"SD, {c['sd'].index.name} {op}": v for op, v in c["sd"].items()}, "p": c["p"]}
+                for y, by in self.spreads.items() for s, c in by.items()}
+        return pd.DataFrame(rows).T.rename_axis(["response", "spread"])
+
+
+def compare_operators(data: pd.DataFrame, *, part: str, operator: str, responses) -> OperatorComparison:
+    """Do the part means differ, and which operator's outcomes are more homogeneous, per response.
+
+    Runs :func:`mean_difference_pvalues` under each of :data:`MEAN_READINGS`
+    and :func:`spread_comparison` under each of :data:`SPREAD_READINGS`, for
+    every response, once; sweep the decisions with :func:`all_rejected` and
+    :func:`more_homogeneous`.
+
+    Parameters
+    ----------
+    data : pandas.DataFrame
+        One row per measurement.
+    part, operator : str
+        Column names.
+    responses : sequence of str
+        The response columns.
+
+    Returns
+    -------
+    OperatorComparison
+
+    Examples
+    --------
+    >>> import pandas as pd
+    >>> data = pd.DataFrame({"op": ["A"] * 8 + ["B"] * 8, "part": [1, 1, 2, 2, 3, 3, 4, 4] * 2,
+    ...                      "y": [1.0, 1.1, 2.0, 2.1, 3.0, 2.9, 4.0, 4.1,
+    ...                            1.0, 2.0, 2.0, 1.0, 3.0, 4.0, 4.0, 3.0]})
+    >>> comp = compare_operators(data, part="part", operator="op", responses=["y"])
+    >>> more_homogeneous(comp.spreads["y"], spread="within-part deviations", alpha=0.05, operator="A")
+    True
+    >>> comp.spread_frame().columns.tolist()
+    ['SD, op A', 'SD, op B', 'p']
+    """
+    responses = [responses] if isinstance(responses, str) else list(responses)
+    if not responses:
+        raise ValueError("responses: name at least one response column")
+    kw = dict(part=part, operator=operator)
+    means = {y: {r: mean_difference_pvalues(data, **kw, response=y, within=w) for r, w in MEAN_READINGS.items()}
+             for y in responses}
+    spreads = {y: {s: spread_comparison(data, **kw, response=y, spread=s) for s in SPREAD_READINGS}
+               for y in responses}
+    return OperatorComparison(means=means, spreads=spreads)
 
 
 def iqr_outliers(values, whis: float = 1.5) -> np.ndarray:
