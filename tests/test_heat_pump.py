@@ -93,6 +93,24 @@ def test_later_gain_moves_with_the_lift():
                          ambient_change_k=1.0) == pytest.approx(hp.cop_ratio(2.0, lift) - 1)
 
 
+def test_later_gain_readings_and_xi_ratio():
+    comb = hp.GAIN_READINGS[1]
+    # read over the combination's COP, the gain is s / L (here 10 K over a 40 K lift)
+    assert hp.later_gain(gain_before=0.25, surplus_before_k=10.0, surplus_after_k=10.0, outlet_change_k=10.0,
+                         reading=comb) == pytest.approx(10.0 / 50.0)
+    # the same statement read over the combination's COP means a smaller lift, so a surplus that
+    # shrinks later keeps a larger share of the gain than under the usual reading
+    args = dict(gain_before=0.38, surplus_before_k=9.0, surplus_after_k=2.0)
+    assert hp.later_gain(**args, reading=comb) > hp.later_gain(**args)
+    # with no surplus left, only the difference of the exergetic efficiencies remains
+    assert hp.later_gain(gain_before=0.4, surplus_before_k=9.0, surplus_after_k=0.0,
+                         xi_ratio=1.05) == pytest.approx(0.05)
+    with pytest.raises(ValueError, match="unknown gain reading"):
+        hp.later_gain(**args, reading="other")
+    with pytest.raises(ValueError, match="fix no lift"):
+        hp.later_gain(gain_before=0.05, surplus_before_k=9.0, surplus_after_k=2.0, xi_ratio=1.05)
+
+
 def test_exceeds_by_is_a_margin_test():
     higher, lower = {"table": [51.0, 50.0], "text": [51.0, 29.0]}, [36.0, 27.0]
     assert hp.exceeds_by(reading="table", margin_k=10.0, higher=higher, lower=lower)

@@ -44,8 +44,8 @@ import numpy as np
 from .validation import finite, positive, scalar_or_array
 
 __all__ = [
-    "KJ_PER_KWH", "ZERO_CELSIUS", "Boiler", "average_cop", "carnot_cop", "celsius_to_kelvin", "cop_air_water",
-    "cop_collector_heat_pump", "cop_gain_grid", "cop_ratio", "electric_energy", "exceeds_by",
+    "GAIN_READINGS", "KJ_PER_KWH", "ZERO_CELSIUS", "Boiler", "average_cop", "carnot_cop", "celsius_to_kelvin",
+    "cop_air_water", "cop_collector_heat_pump", "cop_gain_grid", "cop_ratio", "electric_energy", "exceeds_by",
     "exergetic_efficiency", "final_temperatures", "later_gain", "lift_for_gain", "mean_specific_heat",
     "surplus_for_gain", "whole_degree_heat_capacities",
 ]
@@ -329,14 +329,34 @@ def surplus_for_gain(gain, lift_k):
     return scalar_or_array(lift * g / (1 + g))
 
 
+#: how a "gain of the combination over the air-water heat pump by g" is read (:func:`later_gain`)
+GAIN_READINGS = ("over the air-water COP", "over the combination's COP")
+
+
+def _ratio_from_gain(g, reading):
+    """COP_c / COP_a from a relative gain ``g`` [-] under one of :data:`GAIN_READINGS`."""
+    if reading == GAIN_READINGS[0]:
+        return 1.0 + g
+    if g >= 1.0:
+        raise ValueError(f"a gain relative to the combination's COP must be below 1, got {g!r}")
+    return 1.0 / (1.0 - g)
+
+
+def _gain_from_ratio(ratio, reading):
+    return ratio - 1.0 if reading == GAIN_READINGS[0] else 1.0 - 1.0 / ratio
+
+
 def later_gain(*, gain_before, surplus_before_k, surplus_after_k, outlet_change_k=0.0, ambient_change_k=0.0,
-               percent=False):
+               percent=False, reading=GAIN_READINGS[0], xi_ratio=1.0):
     """COP gain at a later time, from a gain and surplus stated earlier and the later surplus.
 
-    The earlier statement fixes the lift ``L = s (1 + g) / g`` (:func:`lift_for_gain`);
-    by the later time the outlet ``T4`` has changed by ``outlet_change_k`` and
-    the air by ``ambient_change_k``, so the lift is ``L + dT4 - dT_am`` and the
-    gain follows from :func:`cop_ratio` with the later surplus.
+    The earlier statement fixes the lift ``L``: with the ratio
+    ``R = COP_c / COP_a = r L / (L - s)`` (Eqs. (1)-(2), ``r = xi_c / xi_a``),
+    ``L = s (R / r) / (R / r - 1)``; with ``r = 1`` and the gain read over the
+    air-water COP this is :func:`lift_for_gain`. By the later time the outlet
+    ``T4`` has changed by ``outlet_change_k`` and the air by
+    ``ambient_change_k``, so the lift is ``L + dT4 - dT_am``, and the later
+    gain follows from the later surplus under the same reading.
 
     Parameters
     ----------
@@ -350,6 +370,15 @@ def later_gain(*, gain_before, surplus_before_k, surplus_after_k, outlet_change_
         Change of the ambient air ``T_am`` between the two times [K].
     percent : bool
         Gains in percent (in and out) instead of fractions.
+    reading : str
+        One of :data:`GAIN_READINGS`: the gain is ``COP_c / COP_a - 1`` (over
+        the air-water COP, the usual reading) or ``1 - COP_a / COP_c`` (the
+        difference over the combination's COP); the same reading applies at
+        both times.
+    xi_ratio : float
+        Exergetic efficiency of the combination over that of the air-water
+        heat pump [-]; 1 when one manufacturer's ``xi`` serves both, as
+        Eqs. (1)-(2) are written.
 
     Returns
     -------
@@ -359,7 +388,9 @@ def later_gain(*, gain_before, surplus_before_k, surplus_after_k, outlet_change_
     Raises
     ------
     ValueError
-        If the later lift does not exceed the later surplus (no heat pump would be needed).
+        For an unknown reading, a non-positive ``xi_ratio``, an earlier gain
+        that ``xi_ratio`` alone explains (no lift follows), or a later lift
+        that does not exceed the later surplus.
 
     References
     ----------
@@ -367,15 +398,33 @@ def later_gain(*, gain_before, surplus_before_k, surplus_after_k, outlet_change_
 
     Examples
     --------
-    With nothing changed, the earlier statement comes back:
+    With nothing changed, the earlier statement comes back, under either reading:
 
     >>> round(later_gain(gain_before=0.5, surplus_before_k=10.0, surplus_after_k=10.0), 12)
     0.5
+    >>> round(later_gain(gain_before=0.25, surplus_before_k=10.0, surplus_after_k=10.0,
+    ...                  reading="over the combination's COP"), 12)
+    0.25
+
+    Read over the combination's COP, a gain is ``s / L``: a 25 % gain at 10 K
+    means a 40 K lift, so 5 K later gives 12.5 %:
+
+    >>> round(later_gain(gain_before=0.25, surplus_before_k=10.0, surplus_after_k=5.0,
+    ...                  reading="over the combination's COP"), 12)
+    0.125
     """
+    if reading not in GAIN_READINGS:
+        raise ValueError(f"unknown gain reading {reading!r}; expected one of {GAIN_READINGS}")
+    r = float(positive("xi ratio", xi_ratio))
     scale = 100.0 if percent else 1.0
-    lift = lift_for_gain(float(gain_before) / scale, surplus_before_k)
+    s_before = float(finite("surplus before", surplus_before_k))
+    rel = _ratio_from_gain(float(gain_before) / scale, reading) / r
+    if rel == 1.0 or s_before == 0.0 or np.sign(rel - 1.0) != np.sign(s_before):
+        raise ValueError("the earlier gain and surplus fix no lift: need COP ratio / xi ratio - 1 "
+                         "nonzero and of the sign of the surplus")
+    lift = s_before * rel / (rel - 1.0)
     lift = lift + float(finite("outlet change", outlet_change_k)) - float(finite("ambient change", ambient_change_k))
-    return scale * (float(cop_ratio(surplus_after_k, lift)) - 1.0)
+    return scale * _gain_from_ratio(r * float(cop_ratio(surplus_after_k, lift)), reading)
 
 
 def exceeds_by(*, reading, margin_k, higher, lower):
