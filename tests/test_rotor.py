@@ -183,3 +183,19 @@ def test_response_frame_and_summary():
     assert list(frame.columns) == ["t", "x", "y", "omega", "rotation", "breathing"] and len(frame) == resp.t.size
     s = resp.summary()
     assert s["omega_end"] == pytest.approx(2.0) and 0.9 < s["omega_at_max_radius"] < 1.6  # the main resonance
+
+
+def test_crack_half_angle_inverts_the_depth_and_run_downs_are_run_ups_reversed():
+    for alpha in (0.0, 0.3, math.pi / 6, 1.2):
+        assert rt.crack_half_angle(rt.crack_depth_ratio(alpha)) == pytest.approx(alpha, abs=1e-12)
+    with pytest.raises(ValueError, match="depth ratio"):
+        rt.crack_half_angle(0.5)
+    down = rt.RunUp.to_speed(-0.01, 0.5, omega0=2.0)
+    assert down.t_end == pytest.approx(150.0) and down.speed(down.t_end) == pytest.approx(0.5)
+    with pytest.raises(ValueError, match="below omega0"):
+        rt.RunUp.to_speed(-0.01, 2.5, omega0=2.0)
+    with pytest.raises(ValueError, match="reverse the rotation"):
+        rt.RunUp(lam=-0.1, t_end=30.0, omega0=2.0)
+    # the integrator takes the signed rate: the speed falls as omega0 + lam t
+    resp = rt.simulate(rt.Rotor(), rt.RunUp(lam=-0.01, t_end=20.0, omega0=1.0))
+    assert np.all(np.isfinite(resp.x)) and resp.omega[-1] == pytest.approx(0.8)

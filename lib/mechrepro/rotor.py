@@ -63,8 +63,8 @@ import numpy as np
 from .validation import finite, nonnegative, positive
 
 __all__ = ["K_ETA_MODELS", "TANGENTIAL_TERMS", "Response", "Rig", "Rotor", "RunUp", "closing_branch_as_extracted",
-           "crack_depth_ratio", "crack_stiffness", "critical_speed", "nonlinear_forces", "open_crack_stiffness",
-           "opening_degree", "opening_events", "revolution_envelope", "rhs_python", "simulate", "static_deflection"]
+           "crack_depth_ratio", "crack_half_angle", "crack_stiffness", "critical_speed", "nonlinear_forces",
+           "open_crack_stiffness", "opening_degree", "opening_events", "revolution_envelope", "rhs_python", "simulate", "static_deflection"]
 
 #: the models of the perpendicular stiffness k_eta of Eq. (3), which the paper does not give
 K_ETA_MODELS = ("section", "rigid")
@@ -219,6 +219,32 @@ def crack_depth_ratio(alpha: float) -> float:
     return (1 - math.cos(_alpha(alpha))) / 2
 
 
+def crack_half_angle(depth_ratio: float) -> float:
+    """The half-angle of the straight-fronted crack of a given depth: the inverse of :func:`crack_depth_ratio`.
+
+    Parameters
+    ----------
+    depth_ratio : float
+        Crack depth over shaft diameter [-], in ``[0, 0.5)``.
+
+    Returns
+    -------
+    float
+        Half-angle alpha [rad], ``acos(1 - 2 depth_ratio)``.
+
+    Examples
+    --------
+    >>> round(math.degrees(crack_half_angle(0.05)), 2)
+    25.84
+    >>> round(crack_half_angle(crack_depth_ratio(math.pi / 6)), 12) == round(math.pi / 6, 12)
+    True
+    """
+    d = float(finite("the crack depth ratio", depth_ratio))
+    if not 0 <= d < 0.5:
+        raise ValueError(f"the crack depth ratio must lie in [0, 0.5) (at most half the diameter), got {depth_ratio!r}")
+    return math.acos(1 - 2 * d)
+
+
 def nonlinear_forces(x, y, beta0: float, eps_c: float, eps_s: float):
     """Nonlinear restoring forces ``N_x, N_y`` of Eq. (4) (Yamamoto & Ishida's form).
 
@@ -317,10 +343,15 @@ class Rotor:
 class RunUp:
     """A run-up at constant rate: ``omega(t) = omega0 + lam t`` for ``0 <= t <= t_end``.
 
+    A negative rate is a run-down (the deceleration of the paper's Conclusion 2); the speed
+    must stay non-negative, ``omega0 + lam t_end >= 0``. Eq. (4) holds for either sign: its
+    tangential unbalance term is ``e lambda`` with the signed rate.
+
     Attributes
     ----------
     lam : float
-        Run-up rate ``lambda / omega_n^2`` [-], non-negative (0: constant speed).
+        Run-up rate ``lambda / omega_n^2`` [-]: positive (run-up), 0 (constant speed) or negative
+        (run-down).
     t_end : float
         Time horizon [1/omega_n], positive.
     omega0 : float
@@ -333,6 +364,9 @@ class RunUp:
     >>> run = RunUp.to_speed(0.01, 2.5, omega0=0.2)
     >>> round(run.t_end, 9), round(run.omega_end, 9)
     (230.0, 2.5)
+    >>> down = RunUp.to_speed(-0.01, 0.2, omega0=2.5)  # a run-down
+    >>> round(down.t_end, 9), round(down.omega_end, 9)
+    (230.0, 0.2)
     """
 
     lam: float
@@ -341,17 +375,25 @@ class RunUp:
     phi0: float = 0.0
 
     def __post_init__(self):
-        nonnegative("the run-up rate lam", self.lam)
+        finite("the run-up rate lam", self.lam)
         positive("the time horizon t_end", self.t_end)
         nonnegative("the start speed omega0", self.omega0)
         finite("phi0", self.phi0)
+        if self.omega0 + self.lam * self.t_end < -1e-12 * max(1.0, self.omega0):
+            raise ValueError(f"the run-up rate lam = {self.lam!r} would reverse the rotation before t_end = "
+                             f"{self.t_end!r} (start speed {self.omega0!r}): the speed must stay non-negative")
 
     @classmethod
     def to_speed(cls, lam: float, omega_end: float, *, omega0: float = 0.0, phi0: float = 0.0) -> RunUp:
-        """The run-up from ``omega0`` to ``omega_end`` [omega_n] at rate ``lam`` (positive)."""
-        positive("the run-up rate lam", lam)
-        if not omega_end > omega0:
-            raise ValueError(f"omega_end ({omega_end!r}) must exceed omega0 ({omega0!r})")
+        """The run-up from ``omega0`` to ``omega_end`` [omega_n] at rate ``lam`` (positive; negative for a
+        run-down to a lower ``omega_end``)."""
+        finite("the run-up rate lam", lam)
+        if lam > 0 and not omega_end > omega0:
+            raise ValueError(f"omega_end ({omega_end!r}) must exceed omega0 ({omega0!r}) for a run-up")
+        if lam < 0 and not omega_end < omega0:
+            raise ValueError(f"omega_end ({omega_end!r}) must lie below omega0 ({omega0!r}) for a run-down")
+        if lam == 0:
+            raise ValueError("the run-up rate lam must not be 0 to reach another speed")
         return cls(lam=float(lam), t_end=(omega_end - omega0) / lam, omega0=float(omega0), phi0=float(phi0))
 
     @property
