@@ -117,3 +117,39 @@ def test_deciding_inputs_finds_the_input_that_flips_a_predicate():
 
 def _flip_demo(x, z, c):
     return {"holds": x > 0.5}
+
+
+def test_a_slow_run_down_of_the_linear_rotor_passes_the_resonance_as_a_slow_run_up_does():
+    """Linear and healthy: passed slowly (lambda well below zeta^2), the whirl peaks near the steady resonance
+    amplitude e/c = 1 both ways; passed fast, well below it."""
+    down = cr.run_down_record(LINEAR, rt.RunUp.to_speed(-0.0005, 0.3, omega0=2.0))
+    up = cr.opening_record(LINEAR, rt.RunUp.to_speed(0.0005, 2.0, omega0=0.3))
+    assert down.r_static == pytest.approx(1.0) and down.r_max - down.r_static == pytest.approx(1.0, rel=0.05)
+    assert down.r_max == pytest.approx(up.r_max, rel=0.03)
+    fast = cr.run_down_record(LINEAR, rt.RunUp.to_speed(-0.1, 0.3, omega0=2.0))
+    assert fast.r_max < down.r_max - 0.2
+    with pytest.raises(ValueError, match="negative rate"):
+        cr.run_down_record(LINEAR, rt.RunUp.to_speed(0.01, 2.0))
+
+
+def test_run_down_rate_effect_readings():
+    kw = dict(rotor=rt.Rotor(), lams=(0.01, 0.03, 0.1), omega_start=1.8)
+    every, ends = (cr.run_down_rate_effect(**kw, reading=r) for r in ("falls at every step", "fastest below slowest"))
+    assert every["reduces"] == (every["p_slow"] > every["p_mid"] > every["p_fast"])
+    assert ends["reduces"] == (ends["p_fast"] < ends["p_slow"]) and every["p_fast"] == ends["p_fast"]
+    with pytest.raises(ValueError, match="reading"):
+        cr.run_down_rate_effect(**kw, reading="any")
+
+
+def test_the_super_harmonic_of_the_hhms_grows_with_the_crack_depth():
+    """A shallower crack weakens the shaft less: less order 2 in the slow run-up's HHMS, none without a crack."""
+    out = cr.small_crack_detection(rotor=rt.Rotor(), small_alpha=rt.crack_half_angle(0.03))
+    assert out["share_hhms_healthy_slow_2"] < out["small_share_hhms_cracked_slow_2"] < out["share_hhms_cracked_slow_2"]
+    assert out["crack_detected"] == (out["crack_sub_appears"] or out["crack_super_appears"])
+
+
+def test_the_vibration_amplitude_statement_uses_the_same_run_ups():
+    one = cr.crack_angle_effect(rotor=rt.Rotor(), lam=0.05, reading="lower at pi/2 than at 0")
+    assert one["amplitude_reduces"] == (one["r_ratio_end"] < 1)
+    with pytest.raises(ValueError, match="quantity"):
+        cr.crack_angle_profile(rotor=rt.Rotor(), quantity="x_max")

@@ -53,11 +53,11 @@ from . import rotor as rt
 from .validation import nonnegative, positive
 
 __all__ = ["BAND_CENTRES", "BETA_READINGS", "ORDER_EDGES", "SIFTING", "WAVELET_GRID", "OpeningRecord", "RunUpSpectra",
-           "SpectrumAnalysis", "bearing_nonlinearity_effect", "bearing_records",
+           "SMALL_CRACK_OUTPUTS", "SpectrumAnalysis", "bearing_nonlinearity_effect", "bearing_records",
            "crack_angle_effect", "crack_angle_profile", "crack_detection",
            "detection_cases", "detection_spectra", "detection_tracks", "longest_stretch_above", "opening_record",
-           "order_tracks", "rate_records", "rig_covers_critical", "run_up_rate_effect", "run_up_spectra",
-           "track_summary"]
+           "order_tracks", "rate_records", "rig_covers_critical", "run_down_rate_effect", "run_down_record",
+           "run_up_rate_effect", "run_up_spectra", "small_crack_detection", "track_summary"]
 
 #: bin edges of the spectra: orders 0.3 to 2.5 in bins of 0.05 (and the same numbers as angular frequencies
 #: in omega_n on the frequency axis)
@@ -391,6 +391,16 @@ def crack_detection(*, rotor: rt.Rotor, lam_slow: float = 0.01, lam_fast: float 
     >>> out["healthy_only_main"], out["crack_sub_vanishes"]  # Fig. 4c holds; after a fast run-up the rotor rings
     (True, False)
     """
+    return dict(_crack_detection(rotor, lam_slow, lam_fast, omega_start, omega_end, record_from, samples_per_rev,
+                                 sifting, wavelet_bandwidth, axis, signal, measure, band_halfwidth, beta0_factor,
+                                 eps_factor, k_eta, tangential, presence, growth, alike, contrast))
+
+
+@lru_cache(maxsize=512)
+def _crack_detection(rotor, lam_slow, lam_fast, omega_start, omega_end, record_from, samples_per_rev, sifting,
+                     wavelet_bandwidth, axis, signal, measure, band_halfwidth, beta0_factor, eps_factor, k_eta,
+                     tangential, presence, growth, alike, contrast) -> dict:
+    """:func:`crack_detection`, cached (a threshold scan evaluates the same settings once per statement)."""
     for name, v in (("presence", presence), ("growth", growth), ("alike", alike), ("band_halfwidth", band_halfwidth)):
         positive(name, v)
     if axis not in ("order", "frequency") or measure not in ("band sum", "band peak"):
@@ -475,8 +485,52 @@ def _detection_statements(b: _Bands, alike_of: dict, *, presence: float, growth:
         "wavelet_alike_fast": alike_of["fast"] <= alike,
         "hhms_rate_helps": b.signature("fast") > b.signature("slow"),
         "wavelet_rate_no_help": alike_of["slow"] <= alike and alike_of["fast"] <= alike,
+        # Fig. 4d read as a detection: the 1/2 or the 2 component of the slow run-up's HHMS is present with
+        # the crack and absent without (the fast run-up's order-2 band is no signature: its healthy share is
+        # the spill-over of the ringing, and it varies erratically with the crack depth)
+        "crack_detected": any(share("hhms", "cracked", "slow", o) >= presence > share("hhms", "healthy", "slow", o)
+                              for o in ("1/2", "2")),
     }
     return {k: bool(v) for k, v in out.items()}
+
+
+#: the outputs of :func:`crack_detection` that :func:`small_crack_detection` also reports for the smaller crack
+SMALL_CRACK_OUTPUTS = ("crack_detected", "crack_sub_appears", "crack_super_appears", "share_hhms_cracked_slow_1/2",
+                       "share_hhms_cracked_slow_2")
+
+
+def small_crack_detection(*, rotor: rt.Rotor, small_alpha: float, **options) -> dict:
+    """:func:`crack_detection` for the rotor's crack and, from the same healthy run-ups, for a smaller crack.
+
+    The abstract's headline, "the HHMS method can detect a crack early at about five per cent of the
+    depth", concerns a crack shallower than the simulated ``alpha = pi/6``. The healthy twin is the same
+    rotor, so its run-ups are computed once (cached); only the two cracked run-ups are added.
+
+    Parameters
+    ----------
+    rotor : Rotor
+        The cracked rotor of Figs. 4-5.
+    small_alpha : float
+        Half-angle of the smaller crack [rad] (:func:`mechrepro.rotor.crack_half_angle` of its depth).
+    **options
+        The other arguments of :func:`crack_detection`.
+
+    Returns
+    -------
+    dict
+        The outputs of :func:`crack_detection`, then ``small_<name>`` for each name of
+        :data:`SMALL_CRACK_OUTPUTS`, at the smaller crack.
+
+    Examples
+    --------
+    >>> out = small_crack_detection(rotor=rt.Rotor(), small_alpha=0.0, omega_end=2.2, samples_per_rev=24)
+    >>> # a crack of depth 0 is the healthy rotor: never detected
+    >>> out["small_crack_detected"], out["small_share_hhms_cracked_slow_2"] == out["share_hhms_healthy_slow_2"]
+    (False, True)
+    """
+    main = crack_detection(rotor=rotor, **options)
+    small = crack_detection(rotor=replace(rotor, alpha=small_alpha), **options)
+    return main | {f"small_{k}": small[k] for k in SMALL_CRACK_OUTPUTS}
 
 
 @dataclass(frozen=True)
@@ -497,6 +551,12 @@ class OpeningRecord:
         Largest p of the run-up [delta].
     omega_at_max : float
         Speed where it occurs [omega_n].
+    r_max : float
+        Largest whirl radius ``R = sqrt(x^2 + y^2)`` of the run-up [delta] (the vibration amplitude of
+        Sec. 3.2.2; it includes the static deflection).
+    r_static : float
+        Whirl radius at the static equilibrium [delta] (``r_max - r_static``: the largest dynamic excursion
+        of the radius).
 
     Examples
     --------
@@ -513,6 +573,8 @@ class OpeningRecord:
     open_peak: np.ndarray
     p_max: float
     omega_at_max: float
+    r_max: float = math.nan
+    r_static: float = math.nan
 
     def openings(self, *, level: float = 0.0, t_from: float = -math.inf, t_to: float = math.inf) -> int:
         """Number of openings in ``[t_from, t_to)`` whose peak exceeds ``level`` times ``p_max``."""
@@ -560,13 +622,62 @@ def opening_record(rotor: rt.Rotor, run: rt.RunUp, *, dt: float = 0.02) -> Openi
     >>> 1.0 < rec.omega_at_max < 1.6, rec.openings() > 0
     (True, True)
     """
-    resp = rt.simulate(rotor, run, dt=dt, state0="static")
+    return _opening_record_of(rotor, rt.simulate(rotor, run, dt=dt, state0="static"))
+
+
+def _opening_record_of(rotor: rt.Rotor, resp: rt.Response) -> OpeningRecord:
+    """The :class:`OpeningRecord` of a simulated response."""
     p = rt.opening_degree(resp, 1.0, 1e9) * 1e9 / 4  # = R cos(phi) on the opening half
     t_rev, env = rt.revolution_envelope(resp, p)
     starts = rt.opening_events(p)
     peaks = np.maximum.reduceat(p, starts) if starts.size else np.zeros(0)
     i = int(np.argmax(p))
-    return OpeningRecord(t_rev, env, resp.t[starts], peaks, float(p[i]), float(resp.omega[i]))
+    return OpeningRecord(t_rev, env, resp.t[starts], peaks, float(p[i]), float(resp.omega[i]),
+                         float(resp.radius.max()), math.hypot(*rt.static_deflection(rotor)))
+
+
+@lru_cache(maxsize=32)
+def run_down_record(rotor: rt.Rotor, run: rt.RunUp, *, settle: float = 200.0, dt: float = 0.02) -> OpeningRecord:
+    """The crack opening of a run-down (``run.lam < 0``) from the steady whirl at its start speed.
+
+    A run-down starts at speed, so the rotor is first run at the constant speed ``run.omega0`` for
+    the whole revolutions that last at least ``settle`` (from rest at the static equilibrium; the free
+    vibration decays as ``exp(-c settle / 2)``), then decelerated from the rotation angle ``run.phi0``;
+    only the run-down is recorded.
+
+    Parameters
+    ----------
+    rotor : Rotor
+    run : RunUp
+        The run-down (negative rate).
+    settle : float, keyword-only
+        Least time at constant speed before it [1/omega_n].
+    dt : float, keyword-only
+        RK4 step [1/omega_n], as in :func:`opening_record`.
+
+    Returns
+    -------
+    OpeningRecord
+        Times from the start of the run-down; for ``4 a / l = 1``.
+
+    Examples
+    --------
+    >>> rec = run_down_record(rt.Rotor(), rt.RunUp.to_speed(-0.01, 0.2, omega0=2.5))
+    >>> 0.9 < rec.omega_at_max < 1.3, rec.openings() > 0  # the main resonance, passed on the way down
+    (True, True)
+    """
+    if not run.lam < 0:
+        raise ValueError(f"a run-down needs a negative rate lam, got {run.lam!r} (use opening_record for a run-up)")
+    positive("settle", settle)
+    positive("the run-down's start speed omega0", run.omega0)
+    turns = math.ceil(settle * run.omega0 / (2 * math.pi))  # whole revolutions: the run-down starts at phi0
+    steady = rt.simulate(rotor, rt.RunUp(lam=0.0, t_end=2 * math.pi * turns / run.omega0, omega0=run.omega0,
+                                         phi0=run.phi0), dt=dt, state0="static")
+    h = float(steady.t[-1] - steady.t[-2])
+    # the simulator returns positions: the end velocity by the fourth-order backward difference
+    back = np.array([25.0, -48.0, 36.0, -16.0, 3.0]) / (12 * h)
+    state = [steady.x[-1], steady.y[-1], float(back @ steady.x[:-6:-1]), float(back @ steady.y[:-6:-1])]
+    return _opening_record_of(rotor, rt.simulate(rotor, run, dt=dt, state0=state))
 
 
 def rate_records(*, rotor: rt.Rotor, spans: tuple = (1600.0, 160.0, 100.0), lams: tuple = (0.001, 0.01, 0.1),
@@ -653,6 +764,61 @@ def run_up_rate_effect(*, rotor: rt.Rotor, pmax_a: float, span_a: float = 1600.0
             "openings_decrease": bool(counts[0] > counts[1] > counts[2])}
 
 
+def run_down_rate_effect(*, rotor: rt.Rotor, lams: tuple = (0.001, 0.01, 0.1), omega_start: float = 2.0,
+                         omega_end: float = 0.0, phi0: float = 0.0, reading: str = "falls at every step",
+                         beta0_factor: float = 1.0, eps_factor: float = 1.0, k_eta: str = "section",
+                         tangential: str = "derived") -> dict:
+    """Conclusion 2 for the deceleration: the opening degree of run-downs at the rates of Fig. 6.
+
+    "The delay crack propagation can be achieved by increasing the rotational acceleration and
+    deceleration": the paper simulates run-ups only (Fig. 6). Here the rotor is run down from the
+    steady whirl at ``omega_start`` to ``omega_end`` (:func:`run_down_record`) at each rate of ``lams``
+    (their magnitudes), and the largest opening is compared as in Fig. 6 (it needs no ``4 a / l``: a
+    common factor does not change the order).
+
+    Parameters
+    ----------
+    rotor : Rotor
+    lams : tuple of 3 floats
+        Magnitudes of the deceleration [-], increasing (those of Fig. 6).
+    omega_start, omega_end : float
+        Run-down speeds [omega_n] (not printed: above the main resonance, down to rest or a low speed).
+    phi0 : float
+        Rotation angle at the start of the run-down [rad] (Eq. 1's phi_0, not printed).
+    reading : {"falls at every step", "fastest below slowest"}
+        The largest opening falls at each step of the rate, as Fig. 6 is read, or is only lower at the
+        fastest rate than at the slowest.
+    beta0_factor, eps_factor, k_eta, tangential
+        As in :func:`crack_detection`.
+
+    Returns
+    -------
+    dict
+        ``reduces`` (the predicate), ``p_max`` of each rate (``p_slow``, ``p_mid``, ``p_fast``, for
+        ``4 a / l = 1``) and the openings ``openings_slow``, ``openings_mid``, ``openings_fast``.
+
+    References
+    ----------
+    Conclusion 2 and Sec. 3.2.1 of the paper; Eqs. (4)-(6) with a negative rate.
+
+    Examples
+    --------
+    >>> out = run_down_rate_effect(rotor=rt.Rotor(), lams=(0.01, 0.03, 0.1), omega_start=1.8)
+    >>> out["p_fast"] < out["p_slow"], out["openings_fast"] < out["openings_slow"]
+    (True, True)
+    """
+    if reading not in ("falls at every step", "fastest below slowest"):
+        raise ValueError(f"reading must be 'falls at every step' or 'fastest below slowest', got {reading!r}")
+    if len(lams) != 3 or not all(v > 0 for v in lams):
+        raise ValueError(f"lams must be 3 positive rate magnitudes, got {lams!r}")
+    r = _modified(rotor, beta0_factor, eps_factor, k_eta, tangential)
+    recs = [run_down_record(r, rt.RunUp.to_speed(-float(v), omega_end, omega0=omega_start, phi0=phi0)) for v in lams]
+    p = [rec.p_max for rec in recs]
+    reduces = p[0] > p[1] > p[2] if reading == "falls at every step" else p[2] < p[0]
+    return {"reduces": bool(reduces), "p_slow": p[0], "p_mid": p[1], "p_fast": p[2],
+            **{f"openings_{k}": rec.openings() for k, rec in zip(("slow", "mid", "fast"), recs, strict=True)}}
+
+
 #: readings of Sec. 3.2.2 "the opening degree is reduced with the increase of beta" (no figure, no range):
 #: the angles compared and whether it must fall at every step or only be lower at the end
 BETA_READINGS = {
@@ -665,7 +831,8 @@ BETA_READINGS = {
 def crack_angle_effect(*, rotor: rt.Rotor, lam: float = 0.01, omega_start: float = 0.0, omega_end: float = 2.5,
                        reading: str = "falls at every step, 0 to pi", beta0_factor: float = 1.0,
                        eps_factor: float = 1.0, k_eta: str = "section", tangential: str = "derived") -> dict:
-    """The statement of Sec. 3.2.2: the largest opening degree of a run-up falls as beta grows.
+    """The statements of Sec. 3.2.2: the largest opening degree of a run-up, and its vibration amplitude, fall
+    as beta grows.
 
     Parameters
     ----------
@@ -683,7 +850,9 @@ def crack_angle_effect(*, rotor: rt.Rotor, lam: float = 0.01, omega_start: float
     -------
     dict
         ``reduces`` (the predicate) and ``p_ratio_end`` (largest p at the last angle compared over
-        that at 0); :func:`crack_angle_profile` gives the whole profile.
+        that at 0); ``amplitude_reduces`` and ``r_ratio_end``, the same for the largest whirl radius R
+        ("when the angle beta changes to a small angle ... the vibration amplitude of the rotor appears
+        a large amplitude"); :func:`crack_angle_profile` gives the whole profile.
 
     References
     ----------
@@ -698,14 +867,20 @@ def crack_angle_effect(*, rotor: rt.Rotor, lam: float = 0.01, omega_start: float
         raise ValueError(f"reading must be one of {tuple(BETA_READINGS)}, got {reading!r}")
     r = _modified(rotor, beta0_factor, eps_factor, k_eta, tangential)
     betas, test = BETA_READINGS[reading]
-    p = crack_angle_profile(rotor=r, lam=lam, omega_start=omega_start, omega_end=omega_end, betas=betas)
-    reduces = bool(np.all(np.diff(p) < 0)) if test == "every step" else bool(p[-1] < p[0])
-    return {"reduces": reduces, "p_ratio_end": float(p[-1] / p[0])}
+    kw = dict(rotor=r, lam=lam, omega_start=omega_start, omega_end=omega_end, betas=betas)
+    p, big_r = crack_angle_profile(**kw), crack_angle_profile(**kw, quantity="r_max")  # the same run-ups
+
+    def falls(v):
+        return bool(np.all(np.diff(v) < 0)) if test == "every step" else bool(v[-1] < v[0])
+
+    return {"reduces": falls(p), "p_ratio_end": float(p[-1] / p[0]), "amplitude_reduces": falls(big_r),
+            "r_ratio_end": float(big_r[-1] / big_r[0])}
 
 
 def crack_angle_profile(*, rotor: rt.Rotor, lam: float = 0.01, omega_start: float = 0.0, omega_end: float = 2.5,
-                        betas=BETA_READINGS["falls at every step, 0 to pi"][0]) -> np.ndarray:
-    """The largest opening degree of a run-up at each angle between crack and unbalance (Sec. 3.2.2).
+                        betas=BETA_READINGS["falls at every step, 0 to pi"][0], quantity: str = "p_max") -> np.ndarray:
+    """The largest opening degree (or whirl radius) of a run-up at each angle between crack and unbalance
+    (Sec. 3.2.2).
 
     Parameters
     ----------
@@ -716,19 +891,26 @@ def crack_angle_profile(*, rotor: rt.Rotor, lam: float = 0.01, omega_start: floa
         Run-up speeds [omega_n].
     betas : sequence of float
         Angles beta [rad].
+    quantity : {"p_max", "r_max"}
+        The largest opening ``R cos phi`` or the largest whirl radius ``R`` (the vibration amplitude).
 
     Returns
     -------
     ndarray
-        Largest ``R cos phi`` [delta] at each angle (multiply by ``4 a / l`` for p).
+        Largest ``R cos phi`` [delta] at each angle (multiply by ``4 a / l`` for p), or largest R [delta].
 
     Examples
     --------
     >>> crack_angle_profile(rotor=rt.Rotor(), lam=0.05, betas=(0.0, math.pi)).round(3).tolist()
     [1.057, 1.369]
+    >>> r = crack_angle_profile(rotor=rt.Rotor(), lam=0.05, betas=(0.0, math.pi), quantity="r_max")
+    >>> bool(r[0] > r[1])  # the whirl is larger with the crack on the side of the unbalance
+    True
     """
+    if quantity not in ("p_max", "r_max"):
+        raise ValueError(f"quantity must be 'p_max' or 'r_max', got {quantity!r}")
     run = rt.RunUp.to_speed(lam, omega_end, omega0=omega_start)
-    return np.array([opening_record(replace(rotor, beta=float(b)), run).p_max for b in betas])
+    return np.array([getattr(opening_record(replace(rotor, beta=float(b)), run), quantity) for b in betas])
 
 
 def _lower(a: OpeningRecord, b: OpeningRecord, same_time: str, t_from: float, t_to: float) -> bool:
