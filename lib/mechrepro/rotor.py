@@ -64,7 +64,8 @@ from .validation import finite, nonnegative, positive
 
 __all__ = ["K_ETA_MODELS", "TANGENTIAL_TERMS", "Response", "Rig", "Rotor", "RunUp", "closing_branch_as_extracted",
            "crack_depth_ratio", "crack_half_angle", "crack_stiffness", "critical_speed", "nonlinear_forces",
-           "open_crack_stiffness", "opening_degree", "opening_events", "revolution_envelope", "rhs_python", "simulate", "static_deflection"]
+           "open_crack_stiffness", "opening_degree", "opening_events", "revolution_envelope", "rhs_python", "simulate",
+           "static_deflection"]
 
 #: the models of the perpendicular stiffness k_eta of Eq. (3), which the paper does not give
 K_ETA_MODELS = ("section", "rigid")
