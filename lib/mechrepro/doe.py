@@ -50,7 +50,7 @@ def code_levels(values: pd.DataFrame, low: pd.Series, high: pd.Series) -> pd.Dat
 
     Examples
     --------
-    >>> code_levels(pd.DataFrame({"T": [5, 11]}), pd.Series({"T": 5}), pd.Series({"T": 11}))["T"].tolist()
+    >>> code_levels(pd.DataFrame({"T": [2, 8]}), pd.Series({"T": 2}), pd.Series({"T": 8}))["T"].tolist()
     [-1, 1]
     """
     coded = pd.DataFrame(index=values.index)
@@ -151,10 +151,27 @@ def is_regular_fraction(coded: pd.DataFrame) -> bool:
 def equally_spaced_levels(low: float, high: float, n: int) -> np.ndarray:
     """``n`` equally spaced levels from ``low`` to ``high``, both included (the factor's unit).
 
+    Parameters
+    ----------
+    low, high : float
+        The first and the last level, in the factor's unit (``high < low`` gives decreasing levels).
+    n : int
+        The number of levels, at least 2.
+
+    Returns
+    -------
+    ndarray
+        The ``n`` levels, in the factor's unit.
+
+    Raises
+    ------
+    ValueError
+        For fewer than two levels, a non-integer ``n``, a non-finite bound or an empty range (``low == high``).
+
     Examples
     --------
-    >>> equally_spaced_levels(9, 12, 5).tolist()  # Table 4's EPD range of paper 06, five levels [mm]
-    [9.0, 9.75, 10.5, 11.25, 12.0]
+    >>> equally_spaced_levels(2, 4, 5).tolist()  # five levels over a range in mm
+    [2.0, 2.5, 3.0, 3.5, 4.0]
     """
     if not (isinstance(n, (int, np.integer)) and n >= 2):
         raise ValueError(f"need at least two levels, got {n!r}")
@@ -222,11 +239,12 @@ def grey_normalise(values, sense: str, target: float | None = None) -> np.ndarra
     Returns
     -------
     numpy.ndarray
+        The normalised response in [0, 1], one value per run.
 
     Raises
     ------
     ValueError
-        For constant data or an unknown sense.
+        For fewer than two values, a non-finite value, constant data, an unknown sense or a missing target.
 
     References
     ----------
@@ -271,6 +289,12 @@ def grey_coefficients(normalised: pd.DataFrame, zeta: float = 0.5) -> pd.DataFra
     Returns
     -------
     DataFrame
+        The coefficients in (0, 1] (1 where a response equals its ideal), same index and columns.
+
+    Raises
+    ------
+    ValueError
+        When ``zeta`` is outside (0, 1].
 
     Examples
     --------
@@ -307,6 +331,12 @@ def grey_relational_grade(responses: pd.DataFrame, senses: dict[str, str], *, ze
         ``(normalised, coefficients, grade)``: two DataFrames and the grade Series (the weighted mean of the
         coefficients).
 
+    Raises
+    ------
+    ValueError
+        When a response has no sense, a sense is unknown, a ``"nominal"`` response has no target, ``zeta`` is
+        outside (0, 1], or the weights are negative or all zero.
+
     Examples
     --------
     >>> r = pd.DataFrame({"power": [1.0, 2.0, 3.0], "temp": [3.0, 2.0, 1.0]})
@@ -342,6 +372,11 @@ def grey_optimum(design: pd.DataFrame, grade: pd.Series) -> tuple[pd.DataFrame, 
     tuple
         ``(table, best)``: the mean grade of each level of each factor (rows: level 1, 2, ...), and factor ->
         its level of largest mean grade.
+
+    Raises
+    ------
+    ValueError
+        When ``design`` and ``grade`` do not have the same index (runs).
 
     Examples
     --------

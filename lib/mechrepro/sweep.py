@@ -76,10 +76,18 @@ class Uniform:
         This input is a threshold of a predicate; :meth:`SweepResult.robustness`
         reports the value at which the predicate flips.
 
+    Raises
+    ------
+    ValueError
+        When the name is not an identifier, the range is not finite with ``low < high`` (positive when
+        ``log``), ``why`` is blank, or ``central`` lies outside the range.
+
     Examples
     --------
     >>> Uniform("cd", 0.6, 0.9, "poppet-valve discharge coefficients").central
     0.75
+    >>> Uniform("gap", 1.0, 100.0, "spans two decades", log=True).central
+    10.0
     """
 
     name: str
@@ -110,12 +118,35 @@ class Uniform:
         object.__setattr__(self, "central", float(central))
 
     def value(self, u: np.ndarray) -> np.ndarray:
-        """Map unit-interval samples ``u`` to this input's range."""
+        """Map unit-interval samples ``u`` to this input's range.
+
+        Parameters
+        ----------
+        u : numpy.ndarray
+            Samples in [0, 1] [-].
+
+        Returns
+        -------
+        numpy.ndarray
+            The input's values (its unit): linear in ``u``, or linear in the logarithm when ``log``.
+
+        Examples
+        --------
+        >>> Uniform("x", 2.0, 4.0, "a range").value(np.array([0.0, 0.5, 1.0])).tolist()
+        [2.0, 3.0, 4.0]
+        """
         if self.log:
             return np.exp(np.log(self.low) + u * (np.log(self.high) - np.log(self.low)))
         return self.low + u * (self.high - self.low)
 
     def record(self) -> list:
+        """The input as the claims report records it.
+
+        Returns
+        -------
+        list
+            ``[low, high, why]``.
+        """
         return [self.low, self.high, self.why]
 
 
@@ -131,8 +162,14 @@ class Choice:
         The options (strings, numbers); each is evaluated equally often.
     why : str
         Why these are the reasonable readings.
-    central : optional
+    central : object, optional
         Our central choice (default: the first option).
+
+    Raises
+    ------
+    ValueError
+        When the name is not an identifier, fewer than two options are given or an option repeats, ``why``
+        is blank, or ``central`` is not one of the options.
 
     Examples
     --------
@@ -162,10 +199,34 @@ class Choice:
         object.__setattr__(self, "central", central)
 
     def value(self, u: np.ndarray) -> list:
+        """Map unit-interval samples ``u`` to options, each option taking an equal share of [0, 1].
+
+        Parameters
+        ----------
+        u : numpy.ndarray
+            Samples in [0, 1] [-].
+
+        Returns
+        -------
+        list
+            The option of each sample.
+
+        Examples
+        --------
+        >>> Choice("reading", ("a", "b"), "two readings").value(np.array([0.1, 0.5, 1.0]))
+        ['a', 'b', 'b']
+        """
         idx = np.minimum((np.asarray(u) * len(self.options)).astype(int), len(self.options) - 1)
         return [self.options[i] for i in idx]
 
     def record(self) -> list:
+        """The choice as the claims report records it.
+
+        Returns
+        -------
+        list
+            ``[options, why]`` (the options as a list).
+        """
         return [list(self.options), self.why]
 
 
@@ -222,7 +283,7 @@ def _evaluate(func, kwargs_list, *, processes, scheduler):
 class SweepResult:
     """The outcome of :func:`sweep`.
 
-    Attributes
+    Parameters
     ----------
     frame : pandas.DataFrame
         One row per sample: the swept inputs, then the outputs.
@@ -237,6 +298,10 @@ class SweepResult:
     sobol : dict of pandas.DataFrame
         Per numeric output, Sobol first-order and total indices (``S1``, ``ST``)
         per input, when the sweep was run with ``sensitivity=True``.
+    func : callable, optional
+        The evaluated function (to scan threshold inputs in :meth:`robustness`).
+    fixed : dict
+        The keyword arguments held fixed in every evaluation.
     """
 
     frame: pd.DataFrame
@@ -255,17 +320,56 @@ class SweepResult:
         return len(self.frame)
 
     def range(self, output: str = "value") -> tuple[float, float]:
-        """``(min, max)`` of a numeric output over the samples and the central point."""
+        """``(min, max)`` of a numeric output over the samples and the central point.
+
+        Parameters
+        ----------
+        output : str
+            The output's name.
+
+        Returns
+        -------
+        tuple of float
+            The smallest and the largest value (the output's unit).
+
+        Raises
+        ------
+        KeyError
+            For an unknown output.
+        """
         col = self._column(output)
         values = np.append(col.to_numpy(dtype=float), float(self.central[output]))
         return float(np.min(values)), float(np.max(values))
 
     def fraction(self, output: str = "value") -> float:
-        """The fraction of samples where a predicate output holds."""
+        """The fraction of samples where a predicate output holds.
+
+        Parameters
+        ----------
+        output : str
+            The name of a boolean output.
+
+        Returns
+        -------
+        float
+            The share of samples [-] (the central point not counted).
+
+        Raises
+        ------
+        KeyError
+            For an unknown output.
+        """
         return float(np.mean(self._column(output).astype(bool)))
 
     def summary(self) -> pd.DataFrame:
-        """One row per output: central, min, max (numbers) or fraction true (predicates)."""
+        """One row per output: central, min, max (numbers) or fraction true (predicates).
+
+        Returns
+        -------
+        pandas.DataFrame
+            Indexed by output, columns ``central``, ``min``, ``max``, ``fraction true`` (None where not
+            applicable, e.g. min/max of a predicate or of a categorical output).
+        """
         rows = []
         for out in self.outputs:
             col = self.frame[out]
@@ -281,7 +385,13 @@ class SweepResult:
         return pd.DataFrame(rows).set_index("output")
 
     def to_frame(self) -> pd.DataFrame:
-        """The samples (inputs and outputs), one row each."""
+        """The samples (inputs and outputs), one row each.
+
+        Returns
+        -------
+        pandas.DataFrame
+            A copy of :attr:`frame`.
+        """
         return self.frame.copy()
 
     def robustness(self, output: str = "value", *, flip_points: int = 65):
@@ -291,6 +401,33 @@ class SweepResult:
         on ``flip_points`` values at the central choice of the others, and the
         value at which the predicate flips is reported (``None`` if it does not
         flip inside the plausible range).
+
+        Parameters
+        ----------
+        output : str
+            The output's name.
+        flip_points : int
+            Number of values of each threshold input scanned for the flip.
+
+        Returns
+        -------
+        mechrepro.book.claims.Robustness
+            The range of a numeric output, the fraction and the flip points of a predicate, or the outcomes
+            of a categorical output, with the swept inputs, the readings and (when computed) the total Sobol
+            indices.
+
+        Raises
+        ------
+        KeyError
+            For an unknown output.
+
+        Examples
+        --------
+        >>> r = sweep(lambda x: x > 0.3, [Uniform("x", 0.0, 1.0, "a unit range", threshold=True)], samples=8,
+        ...           processes=1)
+        >>> rob = r.robustness()
+        >>> rob.central, round(rob.flips_at["x"], 2)
+        (True, 0.3)
         """
         from .book.claims import Robustness
 
@@ -374,6 +511,16 @@ def sweep(func: Callable, inputs: Sequence[Uniform | Choice], *, samples: int = 
     Returns
     -------
     SweepResult
+        The samples and outputs, the outputs at the central choice, and the Sobol indices when asked.
+
+    Raises
+    ------
+    ValueError
+        When no input is declared, input names repeat or are also ``fixed``, ``samples`` is not a positive
+        integer, ``method`` is unknown, or the function returns different outputs for different samples.
+    TypeError
+        When an input is not a :class:`Uniform` or :class:`Choice`, or ``scheduler`` is neither a Dask client
+        nor an address.
 
     Examples
     --------
@@ -454,7 +601,9 @@ def deciding_inputs(result, output: str):
     Parameters
     ----------
     result : mechrepro.sweep.SweepResult
+        A finished sweep.
     output : str
+        The output (a predicate or a number) whose deciding inputs are wanted.
 
     Returns
     -------
@@ -493,7 +642,7 @@ def deciding_inputs(result, output: str):
 class SweepPlan:
     """The declared inputs of one sweep and which of them are readings of the paper's words.
 
-    Attributes
+    Parameters
     ----------
     inputs : tuple
         :class:`mechrepro.sweep.Uniform` and :class:`mechrepro.sweep.Choice` declarations.
@@ -517,7 +666,14 @@ class SweepPlan:
         return {i.name: i.central for i in self.inputs}
 
     def table(self):
-        """The inputs as a pandas DataFrame: name, range or options, central, why."""
+        """The inputs as a pandas DataFrame: name, range or options, central, why.
+
+        Returns
+        -------
+        pandas.DataFrame
+            One row per input, columns ``input``, ``kind`` (``input``, ``threshold``, ``choice`` or
+            ``reading``), ``range`` (``low to high``, or the options separated by ``|``), ``central``, ``why``.
+        """
         rows = []
         for i in self.inputs:
             if hasattr(i, "options"):
@@ -544,6 +700,12 @@ def sweep_plans(table) -> dict[str, SweepPlan]:
     -------
     dict
         Plan name -> :class:`SweepPlan`.
+
+    Raises
+    ------
+    ValueError
+        For a row of unknown kind (naming the row), and for a declaration that :class:`Uniform` or
+        :class:`Choice` rejects.
 
     Examples
     --------
@@ -583,6 +745,7 @@ def central_readings(func: Callable, plan: SweepPlan, *, fixed: Mapping | None =
     func : callable
         The function swept (keyword arguments).
     plan : SweepPlan
+        The declared inputs; its ``readings`` are evaluated one option at a time.
     fixed : mapping, optional, keyword-only
         Further keyword arguments (as given to :func:`mechrepro.sweep.sweep`).
 
@@ -627,9 +790,14 @@ def within_threshold(values, *, threshold: float) -> bool:
     bool
         ``max(values) < threshold``.
 
+    Raises
+    ------
+    ValueError
+        When a value or the threshold is not finite.
+
     Examples
     --------
-    >>> within_threshold([0.26, 0.05], threshold=0.1), within_threshold(0.005, threshold=0.01)
+    >>> within_threshold([0.4, 0.05], threshold=0.2), within_threshold(0.003, threshold=0.01)
     (False, True)
     """
     from .validation import finite

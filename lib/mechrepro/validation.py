@@ -9,7 +9,34 @@ __all__ = ["check_fields", "finite", "nonnegative", "positive", "scalar_or_array
 
 
 def finite(name: str, value) -> np.ndarray:
-    """``value`` as a float array, or ValueError unless every element is finite."""
+    """``value`` as a float array, or ValueError unless every element is finite.
+
+    Parameters
+    ----------
+    name : str
+        The input's name, quoted in the error message.
+    value : float or array_like
+        The value to check (any unit; it is returned unchanged apart from the conversion).
+
+    Returns
+    -------
+    ndarray
+        ``value`` as a float array (0-d for a scalar).
+
+    Raises
+    ------
+    ValueError
+        Naming ``name`` when an element is NaN or infinite.
+
+    Examples
+    --------
+    >>> finite("length", [1, 2.5]).tolist()
+    [1.0, 2.5]
+    >>> finite("length", float("nan"))
+    Traceback (most recent call last):
+    ...
+    ValueError: length must be finite, got nan
+    """
     x = np.asarray(value, dtype=float)
     if not np.all(np.isfinite(x)):
         raise ValueError(f"{name} must be finite, got {value!r}")
@@ -17,7 +44,34 @@ def finite(name: str, value) -> np.ndarray:
 
 
 def nonnegative(name: str, value) -> np.ndarray:
-    """``value`` as a float array, or ValueError unless every element is finite and >= 0."""
+    """``value`` as a float array, or ValueError unless every element is finite and >= 0.
+
+    Parameters
+    ----------
+    name : str
+        The input's name, quoted in the error message.
+    value : float or array_like
+        The value to check (any unit).
+
+    Returns
+    -------
+    ndarray
+        ``value`` as a float array (0-d for a scalar).
+
+    Raises
+    ------
+    ValueError
+        Naming ``name`` when an element is negative, NaN or infinite.
+
+    Examples
+    --------
+    >>> float(nonnegative("gap", 0))
+    0.0
+    >>> nonnegative("gap", -1)
+    Traceback (most recent call last):
+    ...
+    ValueError: gap must be non-negative, got -1
+    """
     x = finite(name, value)
     if np.any(x < 0):
         raise ValueError(f"{name} must be non-negative, got {value!r}")
@@ -25,7 +79,34 @@ def nonnegative(name: str, value) -> np.ndarray:
 
 
 def positive(name: str, value) -> np.ndarray:
-    """``value`` as a float array, or ValueError unless every element is finite and positive."""
+    """``value`` as a float array, or ValueError unless every element is finite and positive.
+
+    Parameters
+    ----------
+    name : str
+        The input's name, quoted in the error message.
+    value : float or array_like
+        The value to check (any unit).
+
+    Returns
+    -------
+    ndarray
+        ``value`` as a float array (0-d for a scalar).
+
+    Raises
+    ------
+    ValueError
+        Naming ``name`` when an element is zero, negative, NaN or infinite.
+
+    Examples
+    --------
+    >>> positive("mass", [0.5, 2]).tolist()
+    [0.5, 2.0]
+    >>> positive("mass", 0)
+    Traceback (most recent call last):
+    ...
+    ValueError: mass must be positive and finite, got 0
+    """
     x = np.asarray(value, dtype=float)
     if not np.all(np.isfinite(x)) or np.any(x <= 0):
         raise ValueError(f"{name} must be positive and finite, got {value!r}")
@@ -33,7 +114,24 @@ def positive(name: str, value) -> np.ndarray:
 
 
 def scalar_or_array(x: np.ndarray):
-    """A Python float for a 0-d result, the array otherwise."""
+    """A Python float for a 0-d result, the array otherwise.
+
+    Parameters
+    ----------
+    x : ndarray
+        A result computed with array arithmetic (any unit).
+
+    Returns
+    -------
+    float or ndarray
+        ``x.item()`` when ``x`` is 0-d, ``x`` itself otherwise.
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> scalar_or_array(np.asarray(2.0)), scalar_or_array(np.array([1.0, 2.0])).shape
+    (2.0, (2,))
+    """
     return x.item() if np.ndim(x) == 0 else x
 
 

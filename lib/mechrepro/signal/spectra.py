@@ -60,10 +60,15 @@ def frequency_resolution(record_length: float) -> float:
     float
         ``1 / T`` [Hz].
 
+    Raises
+    ------
+    ValueError
+        Unless the record length is positive and finite.
+
     Examples
     --------
-    >>> frequency_resolution(0.2)
-    5.0
+    >>> frequency_resolution(0.5)
+    2.0
     """
     return 1.0 / float(positive("the record length", record_length))
 
@@ -81,10 +86,15 @@ def required_sample_rate(max_frequency: float) -> float:
     float
         Twice it [Hz].
 
+    Raises
+    ------
+    ValueError
+        Unless the frequency is positive and finite.
+
     Examples
     --------
-    >>> required_sample_rate(7000.0)
-    14000.0
+    >>> required_sample_rate(3000.0)
+    6000.0
     """
     return 2.0 * float(positive("the frequency", max_frequency))
 
@@ -110,6 +120,12 @@ def amplitude_spectrum(x, fs: float, *, window: str = "hann", detrend: bool = Tr
         Frequencies [Hz] (0 to fs/2 in steps of fs/N) and the peak amplitude
         of the sinusoid at each (unit of ``x``): ``2 |X_k| / sum(w)``, the DC
         and Nyquist bins not doubled.
+
+    Raises
+    ------
+    ValueError
+        For a signal that is not 1-D with at least two finite samples, or a sample rate that is not positive
+        and finite.
 
     References
     ----------
@@ -153,11 +169,17 @@ def largest_peak(x, fs: float, *, band: tuple[float, float], window: str = "hann
     amplitude, frequency : float
         Its amplitude (unit of ``x``) and frequency [Hz].
 
+    Raises
+    ------
+    ValueError
+        For a band that is not ``0 <= low < high`` or holds no frequency bin, and for a bad signal or sample
+        rate (see :func:`amplitude_spectrum`).
+
     Examples
     --------
     >>> t = np.arange(5120) / 25600.0
     >>> x = np.sin(2 * np.pi * 100.0 * t) + 0.5 * np.sin(2 * np.pi * 880.0 * t)
-    >>> [round(v, 6) for v in largest_peak(x, 25600.0, band=(500.0, 7000.0))]
+    >>> [round(v, 6) for v in largest_peak(x, 25600.0, band=(500.0, 5000.0))]
     [0.5, 880.0]
     """
     lo, hi = (float(v) for v in finite("band", band))
@@ -188,6 +210,11 @@ def band_amplitude(f, amp, centre_hz: float, half_width_hz: float) -> np.ndarray
     numpy.ndarray
         The band's level (one per frame for a spectrogram).
 
+    Raises
+    ------
+    ValueError
+        When no frequency bin lies within the band.
+
     Examples
     --------
     >>> float(band_amplitude([0.0, 5.0, 10.0], [1.0, 3.0, 2.0], 8.0, 3.0))
@@ -203,7 +230,7 @@ def band_amplitude(f, amp, centre_hz: float, half_width_hz: float) -> np.ndarray
 class Spectrogram:
     """Short-time amplitude spectra (:func:`spectrogram`).
 
-    Attributes
+    Parameters
     ----------
     t : numpy.ndarray
         Frame centre times [s].
@@ -218,11 +245,51 @@ class Spectrogram:
     amplitude: np.ndarray
 
     def band_amplitude(self, centre_hz: float, half_width_hz: float) -> np.ndarray:
-        """Level of the band ``centre ± half_width`` [Hz] in each frame (see :func:`band_amplitude`)."""
+        """Level of the band ``centre ± half_width`` [Hz] in each frame (see :func:`band_amplitude`).
+
+        Parameters
+        ----------
+        centre_hz, half_width_hz : float
+            The band [Hz].
+
+        Returns
+        -------
+        numpy.ndarray
+            The largest amplitude inside the band, one per frame (unit of the signal).
+
+        Raises
+        ------
+        ValueError
+            When no frequency bin lies within the band.
+        """
         return band_amplitude(self.f, self.amplitude, centre_hz, half_width_hz)
 
     def time_presence(self, centre_hz: float, half_width_hz: float, threshold: float) -> float:
-        """Fraction of frames in which the band ``centre ± half_width`` [Hz] exceeds ``threshold`` [-]."""
+        """Fraction of frames in which the band ``centre ± half_width`` [Hz] exceeds ``threshold``.
+
+        Parameters
+        ----------
+        centre_hz, half_width_hz : float
+            The band [Hz].
+        threshold : float
+            Level above which the band counts as present (unit of the amplitudes).
+
+        Returns
+        -------
+        float
+            The share of frames [-] (see :func:`time_presence`).
+
+        Raises
+        ------
+        ValueError
+            When no frequency bin lies within the band, or the threshold is not finite.
+
+        Examples
+        --------
+        >>> s = Spectrogram(np.arange(2.0), np.array([0.0, 10.0]), np.array([[0.0, 0.0], [2.0, 0.0]]))
+        >>> s.time_presence(10.0, 1.0, 1.0)
+        0.5
+        """
         return time_presence(self, centre_hz, half_width_hz, threshold)
 
 
@@ -248,6 +315,12 @@ def spectrogram(x, fs: float, segment: float, *, overlap: float = 0.5, window: s
         Frame times [s], frequencies [Hz] and amplitudes (unit of ``x``,
         amplitude-corrected as in :func:`amplitude_spectrum`). Only frames that
         lie entirely inside the record are kept.
+
+    Raises
+    ------
+    ValueError
+        For a bad signal or sample rate, a segment that holds fewer than 2 samples or more than the record, or
+        an overlap outside [0, 1).
 
     References
     ----------
@@ -296,6 +369,11 @@ def identify_harmonics(peaks_hz, fundamental_hz: float, tolerance_hz: float) -> 
     list of int or None
         The order of each peak, or None when it is no harmonic.
 
+    Raises
+    ------
+    ValueError
+        Unless the fundamental is positive and the tolerance and the peaks are finite.
+
     Examples
     --------
     >>> identify_harmonics([200.0, 1000.0, 1330.0], 200.4, 2.5)
@@ -326,6 +404,12 @@ def time_presence(spec: Spectrogram, centre_hz: float, half_width_hz: float, thr
     -------
     float
         The share of frames [-].
+
+    Raises
+    ------
+    ValueError
+        When no frequency bin lies within the band, the amplitudes do not have one column per frame time, or
+        the threshold is not finite.
 
     Examples
     --------
