@@ -44,7 +44,7 @@ from dataclasses import dataclass
 from pathlib import Path
 
 __all__ = ["RUNNER_PARAMETERS", "Parameter", "ParameterError", "check_parameters", "coerce", "describe",
-           "notebook_parameters"]
+           "notebook_parameters", "parse_parameters_source"]
 
 RUNNER_PARAMETERS = ("root", "claims_dir")
 """Parameters that the runner (or the notebook's own location) sets; a user cannot override them."""
@@ -60,7 +60,7 @@ class ParameterError(ValueError):
 class Parameter:
     """One assignment of a ``parameters`` cell.
 
-    Attributes
+    Parameters
     ----------
     name : str
         The variable name.
@@ -122,6 +122,7 @@ def parse_parameters_source(source: str, where: str = "parameters cell") -> dict
     Returns
     -------
     dict of str to Parameter
+        Variable name -> its :class:`Parameter`, in the order of the cell.
 
     Raises
     ------
@@ -294,7 +295,28 @@ def coerce(param: Parameter, text: str):
 
 
 def describe(params: dict[str, Parameter], indent: str = "  ") -> str:
-    """A table of parameters: name, type, default and the cell's comment, one a line."""
+    """A table of parameters: name, type, default and the cell's comment, one a line.
+
+    Parameters
+    ----------
+    params : dict of str to Parameter
+        The notebook's parameters (:func:`notebook_parameters`).
+    indent : str
+        Prefix of every line.
+
+    Returns
+    -------
+    str
+        The aligned table; the runner's own parameters (``root``, ``claims_dir``) are named on a last line
+        instead, and ``(none)`` stands for an empty cell.
+
+    Examples
+    --------
+    >>> print(describe(parse_parameters_source("n = 3  # repeats\\nroot = '.'")))
+      name  type  default  meaning
+      n     int   3        repeats
+      (root: set by the runner)
+    """
     if not params:
         return f"{indent}(none)"
     shown = [p for p in params.values() if p.name not in RUNNER_PARAMETERS]

@@ -24,14 +24,15 @@ from collections.abc import Callable
 
 import numpy as np
 
+__all__ = ["rounding_bound"]
+
 
 def rounding_bound(
     func: Callable[[np.ndarray], float | np.ndarray],
     x: np.ndarray,
     half_unit: float | np.ndarray,
 ) -> np.ndarray:
-    """Worst-case first-order change of ``func(x)`` when each ``x[i]`` is only
-    known to ``±half_unit[i]``.
+    """Worst-case first-order change of ``func(x)`` when each ``x[i]`` is known only to ``±half_unit[i]``.
 
     Parameters
     ----------
@@ -55,6 +56,14 @@ def rounding_bound(
     ValueError
         If ``x`` is empty or not finite, or ``half_unit`` is negative or of
         another shape.
+
+    Examples
+    --------
+    The mean of three inputs printed to 0.1 (half a unit 0.05) is known to ±0.05; their sum to ±0.15:
+
+    >>> x = np.array([1.2, 3.4, 5.6])
+    >>> [round(float(b), 12) for b in rounding_bound(lambda v: [v.mean(), v.sum()], x, 0.05)]
+    [0.05, 0.15]
     """
     x = np.asarray(x, dtype=float)
     if x.size == 0:

@@ -13,6 +13,8 @@ once, in its first position. The site's browser test
 
 from __future__ import annotations
 
+__all__ = ["dedupe_scripts", "setup"]
+
 
 def _key(script) -> tuple:
     # an inline script is registered with filename None by one extension and '' by another
@@ -22,7 +24,32 @@ def _key(script) -> tuple:
 
 
 def dedupe_scripts(app, pagename, templatename, context, doctree) -> None:
-    """Keep the first of identical script entries of a page."""
+    """Keep the first of identical script entries of a page.
+
+    A handler of Sphinx's ``html-page-context`` event: it edits ``context["script_files"]`` in place.
+
+    Parameters
+    ----------
+    app : sphinx.application.Sphinx or None
+        The application (unused).
+    pagename : str
+        The page's name (unused).
+    templatename : str
+        The page's template (unused).
+    context : dict
+        The page's template context; its ``script_files`` list is deduplicated in place.
+    doctree : docutils.nodes.document or None
+        The page's doctree (unused).
+
+    Examples
+    --------
+    >>> from types import SimpleNamespace as Script
+    >>> context = {"script_files": [Script(filename="a.js", attributes={}), Script(filename=None, attributes={}),
+    ...                             Script(filename="a.js", attributes={}), Script(filename="", attributes={})]}
+    >>> dedupe_scripts(None, "index", "page.html", context, None)
+    >>> [s.filename for s in context["script_files"]]
+    ['a.js', None]
+    """
     scripts = context.get("script_files")
     if not scripts:
         return
@@ -36,5 +63,17 @@ def dedupe_scripts(app, pagename, templatename, context, doctree) -> None:
 
 
 def setup(app):
+    """Register the extension with Sphinx (its entry point).
+
+    Parameters
+    ----------
+    app : sphinx.application.Sphinx
+        The application; :func:`dedupe_scripts` is connected to its ``html-page-context`` event.
+
+    Returns
+    -------
+    dict
+        The extension's metadata: safe for parallel reading and writing.
+    """
     app.connect("html-page-context", dedupe_scripts, priority=900)
     return {"parallel_read_safe": True, "parallel_write_safe": True}

@@ -85,7 +85,33 @@ class Problem:
         return self.plants.omega
 
     def spec(self, kind: str) -> Spec:
-        """The specification of a kind (ValueError if there is none)."""
+        """The specification of a kind (ValueError if there is none).
+
+        Parameters
+        ----------
+        kind : str
+            A :class:`~mechrepro.qft.specs.Spec` kind (``"stability"``, ``"sensitivity"``, ``"tracking"``, ...).
+
+        Returns
+        -------
+        Spec
+            The first specification of that kind.
+
+        Raises
+        ------
+        ValueError
+            When the problem has no specification of that kind.
+
+        Examples
+        --------
+        >>> p = qftex1()
+        >>> p.spec("sensitivity").kind
+        'sensitivity'
+        >>> p.spec("tracking")
+        Traceback (most recent call last):
+        ...
+        ValueError: problem 'qftex1' has no tracking specification
+        """
         for s in self.specs:
             if s.kind == kind:
                 return s
@@ -96,9 +122,10 @@ class Problem:
 class Solution:
     """Result of :func:`solve`: bounds, controller, prefilter and the final verification.
 
-    Attributes
+    Parameters
     ----------
     problem : Problem
+        The problem solved.
     bounds : Bounds
         The bounds at the problem's design frequencies.
     design : ControllerDesign
@@ -122,7 +149,14 @@ class Solution:
         return bool(self.design.success and self.verification.passed)
 
     def summary(self) -> str:
-        """The design's and the final verification's reports."""
+        """The design's and the final verification's reports.
+
+        Returns
+        -------
+        str
+            A first line ``QFT solution of <name>: PASSED`` (or ``FAILED``), then the controller design's,
+            the prefilter's (if any) and the final verification's summaries, one block each.
+        """
         parts = [f"QFT solution of {self.problem.name}: {'PASSED' if self.success else 'FAILED'}",
                  self.design.summary()]
         if self.prefilter is not None:
@@ -153,13 +187,19 @@ def solve(problem: Problem, structure="pi-pole", *, phase_step: float = 2.0, pre
         Times (s) for the step-envelope check of the final verification.
     verify_options : dict, optional
         Keywords of :func:`~mechrepro.qft.verification.verify` for the final verification.
-    **design_options
+    **design_options : dict
         Keywords of :func:`~mechrepro.qft.design.design_controller` (``n_omega``,
         ``gain_range``, ``seed``, ``maxiter``, ...).
 
     Returns
     -------
     Solution
+        The bounds, the controller and prefilter designs and the final verification.
+
+    Raises
+    ------
+    ValueError
+        When ``problem`` is not a :class:`Problem`, and for options the design functions reject.
 
     Examples
     --------
@@ -202,6 +242,11 @@ def qftex1_plants(n_edge: int = 10) -> list:
         In the demo's order: ``k = 10, b = 20, a`` from 1 to 5; ``k = 1, b = 30, a``
         from 1 to 5; ``b = 30, a = 5, k`` from 1 to 10; ``b = 20, a = 1, k`` from 1 to 10.
         The nominal plant (``k = 1, a = 5, b = 30``) is index ``2 n_edge`` (the demo's ``nompt = 21``).
+
+    Raises
+    ------
+    ValueError
+        When ``n_edge`` is below 2.
 
     Examples
     --------

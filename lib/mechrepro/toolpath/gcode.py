@@ -215,7 +215,7 @@ class GCodeWarning(UserWarning):
 class ToolPath:
     """Timed tool points: coordinates [mm], times [s], the source line and kind of each point.
 
-    Attributes
+    Parameters
     ----------
     x, y, z : numpy.ndarray
         Coordinates of the points [mm].
@@ -273,22 +273,69 @@ class ToolPath:
         return float(self.t[-1]) if len(self) else 0.0
 
     def length_of(self, *kinds: int) -> float:
-        """Length of the segments that end in a point of one of ``kinds`` [mm]."""
+        """Length of the segments that end in a point of one of ``kinds`` [mm].
+
+        Parameters
+        ----------
+        *kinds : int
+            Point kinds (:data:`RAPID`, :data:`FEED`, :data:`ARC`, ...).
+
+        Returns
+        -------
+        float
+            The summed segment length [mm] (0 when no kind is given).
+
+        Examples
+        --------
+        >>> tp = parse_gcode("G21 G90\\nG0 X10\\nG1 X20 F600\\nG0 X0", warn=False)
+        >>> tp.length_of(FEED), tp.length_of(RAPID, FEED)
+        (10.0, 30.0)
+        """
         return float(self.segment_lengths[np.isin(self.kind[1:], kinds)].sum())
 
     def time_of(self, *kinds: int) -> float:
-        """Time spent in segments that end in a point of one of ``kinds`` [s]."""
+        """Time spent in segments that end in a point of one of ``kinds`` [s].
+
+        Parameters
+        ----------
+        *kinds : int
+            Point kinds (:data:`RAPID`, :data:`FEED`, :data:`ARC`, ...).
+
+        Returns
+        -------
+        float
+            The summed segment time [s] (0 when no kind is given).
+
+        Examples
+        --------
+        >>> tp = parse_gcode("G21 G90\\nG0 X10\\nG1 X20 F600", warn=False)  # 10 mm at 600 mm/min
+        >>> tp.time_of(FEED)
+        1.0
+        """
         return float(np.diff(self.t)[np.isin(self.kind[1:], kinds)].sum())
 
     def summary(self) -> str:
-        """Points, length [mm], duration [s], how rapids were timed, and the notes, as text."""
+        """Points, length [mm], duration [s], how rapids were timed, and the notes, as text.
+
+        Returns
+        -------
+        str
+            A head line ``<source>: <n> points, <length> mm, <duration> s; <rapid>``, then one line per note.
+        """
         head = f"{self.source}: {len(self)} points, {self.length:.3f} mm, {self.duration:.3f} s"
         if self.rapid:
             head += f"; {self.rapid}"
         return "\n".join([head, *self.notes])
 
     def to_frame(self):
-        """The points as a pandas DataFrame (x, y, z in mm, t in s, line, kind; e in mm if recorded)."""
+        """The points as a pandas DataFrame (x, y, z in mm, t in s, line, kind; e in mm if recorded).
+
+        Returns
+        -------
+        pandas.DataFrame
+            One row per point: ``x_mm``, ``y_mm``, ``z_mm``, ``t_s``, ``line``, ``kind`` (its name, e.g.
+            ``"feed"``) and ``e_mm`` when the extrusion was recorded.
+        """
         import pandas as pd
 
         cols = {"x_mm": self.x, "y_mm": self.y, "z_mm": self.z, "t_s": self.t, "line": self.line,
@@ -314,6 +361,11 @@ def arc_segments(radius: float, sweep: float, chord_tol: float) -> int:
     -------
     int
         Chords (at least 1; none spans more than a quarter circle).
+
+    Raises
+    ------
+    ValueError
+        Unless the radius and the chord tolerance are positive and finite.
 
     Examples
     --------
@@ -751,12 +803,13 @@ def read_gcode(path: str | Path, **options) -> ToolPath:
     ----------
     path : str or Path
         The program (UTF-8 or ASCII; a byte-order mark is skipped).
-    **options
-        Keyword options of :func:`parse_gcode`.
+    **options : dict
+        Keyword options of :func:`parse_gcode` (``source`` defaults to ``path``).
 
     Returns
     -------
     ToolPath
+        The timed tool path of the program.
 
     Raises
     ------
@@ -775,6 +828,18 @@ def read_gcode(path: str | Path, **options) -> ToolPath:
 
 def text_line_of(data: bytes, offset: int) -> int:
     """1-based line number of byte ``offset`` in ``data``.
+
+    Parameters
+    ----------
+    data : bytes
+        The program's bytes.
+    offset : int
+        A byte offset into ``data`` (0-based).
+
+    Returns
+    -------
+    int
+        The number of the line holding that byte (1 + the newlines before it).
 
     Examples
     --------
