@@ -45,7 +45,26 @@ _SKIP_SUFFIXES = (".pyc", ".pyo", ".egg-info")
 
 
 def hash_file(path: Path) -> str:
-    """SHA-256 of a file's bytes (hex); ``"missing"`` if it does not exist."""
+    """SHA-256 of a file's bytes (hex); ``"missing"`` if it does not exist.
+
+    Parameters
+    ----------
+    path : path
+        The file.
+
+    Returns
+    -------
+    str
+        The hexadecimal digest, or ``"missing"``.
+
+    Examples
+    --------
+    >>> import pathlib, tempfile
+    >>> folder = pathlib.Path(tempfile.mkdtemp())
+    >>> _ = (folder / "a.txt").write_bytes(b"abc")
+    >>> hash_file(folder / "a.txt")[:16], hash_file(folder / "absent.txt")
+    ('ba7816bf8f01cfea', 'missing')
+    """
     path = Path(path)
     if not path.is_file():
         return "missing"
@@ -61,6 +80,31 @@ def hash_dir(path: Path) -> str:
 
     Caches and byte-compiled files (``__pycache__``, ``*.pyc``, ``*.egg-info``)
     are left out; ``"missing"`` if the folder does not exist.
+
+    Parameters
+    ----------
+    path : path
+        The folder.
+
+    Returns
+    -------
+    str
+        The hexadecimal digest, or ``"missing"``.
+
+    Examples
+    --------
+    A byte-compiled file does not change the digest; a renamed file does:
+
+    >>> import pathlib, tempfile
+    >>> folder = pathlib.Path(tempfile.mkdtemp())
+    >>> _ = (folder / "a.py").write_text("x = 1")
+    >>> before = hash_dir(folder)
+    >>> _ = (folder / "a.pyc").write_bytes(b"compiled")
+    >>> hash_dir(folder) == before
+    True
+    >>> _ = (folder / "a.py").rename(folder / "b.py")
+    >>> hash_dir(folder) == before
+    False
     """
     path = Path(path)
     if not path.is_dir():
@@ -77,7 +121,13 @@ def hash_dir(path: Path) -> str:
 
 
 def library_dir() -> Path:
-    """The folder of the ``mechrepro`` package that notebooks import (``lib/mechrepro``)."""
+    """The folder of the ``mechrepro`` package that notebooks import (``lib/mechrepro``).
+
+    Returns
+    -------
+    pathlib.Path
+        The package's folder (resolved).
+    """
     import mechrepro
 
     return Path(mechrepro.__file__).resolve().parent
@@ -85,7 +135,23 @@ def library_dir() -> Path:
 
 @dataclass(frozen=True)
 class KeyParts:
-    """The digests a cache key is made of (see the module docstring)."""
+    """The digests a cache key is made of (see the module docstring).
+
+    Parameters
+    ----------
+    notebook : str
+        Digest of the notebook file.
+    parameters : str
+        Digest of the injected parameters.
+    data : str
+        Digest of the paper's ``data/<paper>/`` folder.
+    library : str
+        Digest of the library's source folder.
+    environment : str
+        Digest of ``environment.txt``.
+    python : str
+        The Python implementation and version (in clear).
+    """
 
     notebook: str
     parameters: str
@@ -101,10 +167,34 @@ class KeyParts:
         return hashlib.sha256(text.encode()).hexdigest()
 
     def as_dict(self) -> dict[str, str]:
+        """The parts by name, as stored in an entry's ``entry.json``.
+
+        Returns
+        -------
+        dict of str to str
+            Part name -> digest, in field order.
+        """
         return {name: getattr(self, name) for name in self.__dataclass_fields__}
 
     def changed(self, other: dict) -> list[str]:
-        """The names of the parts that differ from ``other`` (an earlier entry's parts)."""
+        """The names of the parts that differ from ``other`` (an earlier entry's parts).
+
+        Parameters
+        ----------
+        other : dict
+            An earlier entry's parts (:meth:`as_dict`); a missing part counts as changed.
+
+        Returns
+        -------
+        list of str
+            The changed parts, in field order.
+
+        Examples
+        --------
+        >>> now = KeyParts("n1", "p", "d", "l2", "e", "py")
+        >>> now.changed({"notebook": "n0", "parameters": "p", "data": "d", "library": "l1", "environment": "e"})
+        ['notebook', 'library', 'python']
+        """
         return [name for name, value in self.as_dict().items() if other.get(name) != value]
 
 
@@ -124,6 +214,12 @@ def key_parts(root: Path, paper: str, parameters: dict, *, library: Path | None 
         The library's source folder (default: :func:`library_dir`).
     library_digest : str, optional
         Its :func:`hash_dir`, when already computed (several papers in one run).
+
+    Returns
+    -------
+    KeyParts
+        The digests of the notebook, the parameters, the paper's data, the library and the environment, and
+        the Python version.
     """
     root = Path(root)
     params = repr(sorted(parameters.items()))
@@ -139,7 +235,15 @@ def key_parts(root: Path, paper: str, parameters: dict, *, library: Path | None 
 
 @dataclass(frozen=True)
 class CacheEntry:
-    """A valid cache entry."""
+    """A valid cache entry.
+
+    Parameters
+    ----------
+    path : pathlib.Path
+        The entry's folder (``<cache>/<paper>/<key>``).
+    meta : dict
+        Its ``entry.json``: key, paper, parts, run time (``seconds``), creation time and file digests.
+    """
 
     path: Path
     meta: dict
@@ -151,14 +255,17 @@ class CacheEntry:
 
     @property
     def executed(self) -> Path:
+        """The executed notebook of the entry."""
         return self.path / "executed.ipynb"
 
     @property
     def claims(self) -> Path:
+        """The claims JSON report of the entry (it may be absent)."""
         return self.path / "claims.json"
 
     @property
     def artifacts(self) -> Path:
+        """The folder of the run's other outputs (it may be absent)."""
         return self.path / "artifacts"
 
 
@@ -183,6 +290,18 @@ class NotebookCache:
         The reason names what changed since the newest entry of the paper
         (``"library changed"``), ``"not cached yet"``, or the corruption
         found (the corrupted entry is removed).
+
+        Parameters
+        ----------
+        paper : str
+            The paper's slug.
+        parts : KeyParts
+            The key parts of the run wanted (:func:`key_parts`).
+
+        Returns
+        -------
+        tuple
+            ``(entry, reason)``: the :class:`CacheEntry` and ``""`` on a hit; ``None`` and the reason otherwise.
         """
         entry_dir = self._dir(paper, parts.key)
         if entry_dir.is_dir():
@@ -235,7 +354,40 @@ class NotebookCache:
         """Store one run's outputs; returns the entry, or ``None`` if it could not be written.
 
         A failure to write (a full disk, a read-only folder) costs only the
-        cache, never the run.
+        cache, never the run. Only the newest :data:`KEEP` entries of the paper are kept.
+
+        Parameters
+        ----------
+        paper : str
+            The paper's slug.
+        parts : KeyParts
+            The run's key parts.
+        executed : pathlib.Path
+            The executed notebook.
+        claims : pathlib.Path or None
+            The run's claims JSON report (stored if it exists).
+        artifacts : pathlib.Path or None
+            A folder of further outputs (stored if it exists).
+        seconds : float
+            Wall time of the run, s.
+
+        Returns
+        -------
+        CacheEntry or None
+            The stored entry, or ``None`` when it could not be written.
+
+        Examples
+        --------
+        >>> import pathlib, tempfile
+        >>> build = pathlib.Path(tempfile.mkdtemp())
+        >>> _ = (build / "run.ipynb").write_text("{}")
+        >>> cache, parts = NotebookCache(build / "cache"), KeyParts("n", "p", "d", "l", "e", "py")
+        >>> entry = cache.store("demo", parts, build / "run.ipynb", claims=None, artifacts=None, seconds=1.5)
+        >>> hit, why = cache.lookup("demo", parts)
+        >>> hit.seconds, why
+        (1.5, '')
+        >>> cache.lookup("demo", KeyParts("n", "p", "d", "l2", "e", "py"))
+        (None, 'library changed')
         """
         key = parts.key
         tmp = self.path / paper / f".tmp-{uuid.uuid4().hex}"

@@ -8,9 +8,9 @@ records each recomputed value with :meth:`Claims.check` and ends with
 
 Comparison rules
 ----------------
-* empty ``tolerance``: *printed precision*. ``29.91`` is reproduced by any
+* empty ``tolerance``: *printed precision*. ``12.34`` is reproduced by any
   value that rounds to it, i.e. lies within half a unit of the last printed
-  digit (``|x - 29.91| <= 0.005``); ``2.24×10^6`` allows ``±0.005×10^6``.
+  digit (``|x - 12.34| <= 0.005``); ``7.19×10^6`` allows ``±0.005×10^6``.
 * ``rel:0.05`` / ``abs:0.01``: an explicit tolerance (a note must say why).
 * ``inputs``: printed precision widened by the propagated effect of the
   rounding of the paper's own printed inputs; the notebook computes that bound
@@ -93,6 +93,28 @@ def evidence_class(status: str, basis: str, note: str = "") -> str:
     A reproduced row whose note starts with :data:`CALIBRATION_PREFIX` is a ``calibration`` target: a
     constant was fitted so that it matches, so the match is not evidence.
 
+    Parameters
+    ----------
+    status : str
+        The claim's status (one of :data:`STATUSES`).
+    basis : str
+        Its basis (one of :data:`BASES`).
+    note : str
+        Its note (a calibration target's starts with :data:`CALIBRATION_PREFIX`).
+
+    Returns
+    -------
+    str
+        ``calibration``, ``contradiction`` (a discrepancy of a printed or equations row), ``disagreement`` (of a
+        reconstruction) or the status itself.
+
+    Raises
+    ------
+    ValueError
+        For an unknown status.
+
+    Examples
+    --------
     >>> evidence_class("discrepancy", "printed"), evidence_class("discrepancy", "reconstruction")
     ('contradiction', 'disagreement')
     >>> evidence_class("reproduced", "reconstruction", "Calibration target: 4a/l is fitted to it.")
@@ -112,6 +134,32 @@ def evidence_counts(records, *, findings: bool = False) -> dict[str, int]:
 
     With ``findings``, a row that repeats the finding of another row (its note starts "Same finding as
     <id>", :data:`SAME_FINDING`) is not counted: one contradiction is one finding.
+
+    Parameters
+    ----------
+    records : iterable of dict
+        Claim records with ``status`` and optionally ``basis`` (default ``printed``) and ``note``.
+    findings : bool
+        Count findings rather than rows.
+
+    Returns
+    -------
+    dict of str to int
+        Evidence class -> count, every class of :data:`EVIDENCE` present, in its order.
+
+    Raises
+    ------
+    ValueError
+        For a record of unknown status.
+
+    Examples
+    --------
+    >>> rows = [{"status": "discrepancy", "basis": "printed"},
+    ...         {"status": "discrepancy", "basis": "printed", "note": "Same finding as a.1: the sum."},
+    ...         {"status": "reproduced", "basis": "equations"}]
+    >>> c = evidence_counts(rows)
+    >>> c["contradiction"], c["reproduced"], evidence_counts(rows, findings=True)["contradiction"]
+    (2, 1, 1)
     """
     counts = dict.fromkeys(EVIDENCE, 0)
     for rec in records:
@@ -128,7 +176,19 @@ SAME_FINDING = re.compile(r"^Same finding as ([A-Za-z0-9_.\-]*[A-Za-z0-9_])")
 def same_finding_as(note: str) -> str:
     """The id a row's note names as the row that counts its finding ("Same finding as <id>"), or ''.
 
-    >>> same_finding_as("Same finding as sec4.f.main (counted there): 75 Hz ..."), same_finding_as("Typo.")
+    Parameters
+    ----------
+    note : str
+        A claim's note (None counts as empty).
+
+    Returns
+    -------
+    str
+        The id, or ``''`` when the note does not start with "Same finding as".
+
+    Examples
+    --------
+    >>> same_finding_as("Same finding as sec4.f.main (counted there): 40 Hz ..."), same_finding_as("Typo.")
     ('sec4.f.main', '')
     """
     m = SAME_FINDING.match(note or "")
@@ -152,13 +212,40 @@ class ClaimsError(ValueError):
 
 @dataclass(frozen=True)
 class PrintedNumber:
-    """A number as printed: its value and half a unit of its last digit."""
+    """A number as printed: its value and half a unit of its last digit.
+
+    Parameters
+    ----------
+    value : float
+        The number (the claim's unit).
+    half_unit : float
+        Half a unit of its last printed digit (same unit): the printed-precision tolerance.
+    """
 
     value: float
     half_unit: float
 
     def contains(self, x: float, extra: float = 0.0) -> bool:
-        """True when ``x`` rounds to the printed number (plus ``extra``)."""
+        """True when ``x`` rounds to the printed number (plus ``extra``).
+
+        Parameters
+        ----------
+        x : float
+            A recomputed value (the number's unit).
+        extra : float
+            A further allowance added to the half unit (same unit), e.g. the propagated input rounding.
+
+        Returns
+        -------
+        bool
+            ``|x - value| <= half_unit + extra`` (up to a relative 1e-9 for binary representation).
+
+        Examples
+        --------
+        >>> p = parse_printed("12.34")
+        >>> p.contains(12.3449), p.contains(12.346), p.contains(12.346, extra=0.001)
+        (True, False, True)
+        """
         # a relative epsilon absorbs binary representation of e.g. 0.005
         slack = 1e-9 * max(abs(self.value), self.half_unit)
         return abs(x - self.value) <= self.half_unit + extra + slack
@@ -170,7 +257,7 @@ class Robustness:
 
     Built by :meth:`mechrepro.sweep.SweepResult.robustness`; passed to :meth:`Claims.check`.
 
-    Attributes
+    Parameters
     ----------
     inputs : dict
         ``name -> [low, high, why]``: each unprinted input or threshold swept, its plausible
@@ -192,6 +279,19 @@ class Robustness:
         For a category: the distinct outcomes seen.
     sensitivity : dict, optional
         Sobol total-order indices ``name -> S_T`` (which input decides the verdict).
+
+    Raises
+    ------
+    ValueError
+        For ``samples`` not a positive integer, nothing varied, an input without ``[low, high, why]`` or with
+        ``low > high``, a non-finite or inverted range, a fraction outside [0, 1], or not exactly one of
+        ``range``, ``fraction`` and ``outcomes``.
+
+    Examples
+    --------
+    >>> r = Robustness(inputs={"cd": [0.6, 0.9, "typical values"]}, samples=16, central=1.0, range=(0.8, 1.3))
+    >>> r.to_dict()["range"]
+    [0.8, 1.3]
     """
 
     inputs: dict
@@ -224,7 +324,15 @@ class Robustness:
             raise ValueError("robustness: give exactly one of range (number), fraction (predicate), outcomes (category)")
 
     def to_dict(self) -> dict:
-        """The JSON form (lists and plain numbers)."""
+        """The JSON form (lists and plain numbers).
+
+        Returns
+        -------
+        dict
+            ``inputs``, ``readings``, ``samples``, ``central`` and those of ``range``, ``fraction``,
+            ``flips_at``, ``outcomes``, ``sensitivity`` that are set; tuples become lists, numpy scalars
+            Python numbers.
+        """
 
         def plain(v):
             if isinstance(v, dict):
@@ -246,18 +354,32 @@ class Robustness:
 def parse_printed(text: str) -> PrintedNumber:
     """Parse a number as printed and return its value and printed precision.
 
-    Accepted forms: ``29.91``, ``0.000``, ``-11.6``, ``1``, ``2.24e6``,
-    ``2.24E-3``, ``2.24×10^6``, ``2.24x10^6``, ``2.24·10^-3``, ``2.24×10⁶``.
+    Accepted forms: ``12.34``, ``0.000``, ``-3.58``, ``1``, ``7.19e6``,
+    ``7.19E-3``, ``7.19×10^6``, ``7.19x10^6``, ``7.19·10^-3``, ``7.19×10⁶``.
 
-    >>> parse_printed("29.91")
-    PrintedNumber(value=29.91, half_unit=0.005)
-    >>> parse_printed("2.24×10^6").half_unit
-    5000.0
+    Parameters
+    ----------
+    text : str
+        The number as printed.
+
+    Returns
+    -------
+    PrintedNumber
+        Its value and half a unit of its last printed digit.
 
     Raises
     ------
     ValueError
         If ``text`` is not a number in one of those forms.
+    TypeError
+        If ``text`` is not a string.
+
+    Examples
+    --------
+    >>> parse_printed("12.34")
+    PrintedNumber(value=12.34, half_unit=0.005)
+    >>> parse_printed("7.19×10^6").half_unit
+    5000.0
     """
     if not isinstance(text, str):
         raise TypeError(f"printed number must be text, got {type(text).__name__}")
@@ -270,7 +392,7 @@ def parse_printed(text: str) -> PrintedNumber:
         dec = Decimal(mantissa)
     except InvalidOperation as exc:  # pragma: no cover - the regex guards this
         raise ValueError(f"not a printed number: {text!r}") from exc
-    last_digit = dec.as_tuple().exponent  # -2 for 29.91, 0 for 1
+    last_digit = dec.as_tuple().exponent  # -2 for 12.34, 0 for 1
     value = float(dec.scaleb(exponent))
     half_unit = float(Decimal(5).scaleb(last_digit - 1 + exponent))
     return PrintedNumber(value, half_unit)
@@ -279,8 +401,26 @@ def parse_printed(text: str) -> PrintedNumber:
 def parse_tolerance(text: str) -> tuple[str, float | None]:
     """Parse the ``tolerance`` column: ``''``, ``rel:x``, ``abs:x`` or ``inputs``.
 
-    Returns ``(kind, amount)`` with kind ``printed``, ``rel``, ``abs`` or
-    ``inputs``.
+    Parameters
+    ----------
+    text : str
+        The column's text (None and blanks count as empty).
+
+    Returns
+    -------
+    tuple
+        ``(kind, amount)``: kind ``printed``, ``rel``, ``abs`` or ``inputs``; the amount (a fraction for
+        ``rel``, the claim's unit for ``abs``) or None.
+
+    Raises
+    ------
+    ValueError
+        For any other form, an amount that is not a number, or a negative or infinite amount.
+
+    Examples
+    --------
+    >>> parse_tolerance(""), parse_tolerance("rel:0.05"), parse_tolerance("inputs")
+    (('printed', None), ('rel', 0.05), ('inputs', None))
     """
     text = (text or "").strip()
     if not text:
@@ -311,7 +451,47 @@ def _kind_of_published(text: str) -> str:
 
 @dataclass
 class Claim:
-    """One row of ``claims.csv`` and, once checked, its recomputed value."""
+    """One row of ``claims.csv`` and, once checked, its recomputed value.
+
+    Parameters
+    ----------
+    id : str
+        The claim's id, unique in its table.
+    quantity : str
+        What is claimed, in words.
+    published : str
+        The value as printed (a number, ``true``/``false``, or a category).
+    unit : str
+        Its unit.
+    source : str
+        Where the paper states it (table, figure, section).
+    tolerance : str
+        Empty (printed precision), ``rel:x``, ``abs:x`` or ``inputs`` (:func:`parse_tolerance`).
+    basis : str
+        ``printed``, ``equations`` or ``reconstruction`` (what the verdict rests on).
+    expect : str
+        ``reproduce``, ``discrepancy``, ``inconclusive`` or ``unavailable``.
+    note : str
+        Why the row is what it is (required with a tolerance or an expectation other than ``reproduce``).
+    row : int
+        Line of ``claims.csv`` (for messages).
+    reproduced : object
+        The recomputed value, once checked.
+    input_bound : float, optional
+        The propagated input rounding (tolerance ``inputs``; the claim's unit).
+    checked : bool
+        Whether :meth:`Claims.check` recorded it.
+    robustness : Robustness, optional
+        The sweep record of a reconstruction.
+    readings : dict, optional
+        ``reading -> value`` under each reading of an ambiguous statement.
+
+    Examples
+    --------
+    >>> c = Claim("a", "demo", "12.34", "mm", "Table 1", "", "printed", "reproduce", "")
+    >>> c.kind, c.matches(12.336), c.tolerance_text()
+    ('number', True, '±0.005 (printed)')
+    """
 
     id: str
     quantity: str
@@ -335,7 +515,30 @@ class Claim:
         return _kind_of_published(self.published)
 
     def matches(self, value) -> bool:
-        """Whether ``value`` reproduces the published text under the tolerance."""
+        """Whether ``value`` reproduces the published text under the tolerance.
+
+        Parameters
+        ----------
+        value : float, bool or str
+            A recomputed value (the claim's unit), a predicate or a category.
+
+        Returns
+        -------
+        bool
+            For a number: within the tolerance (a non-finite value never matches); for a bool: equal; for a
+            category: equal ignoring case and surrounding blanks.
+
+        Raises
+        ------
+        TypeError, ValueError
+            When a number is expected and ``value`` cannot be converted to float.
+
+        Examples
+        --------
+        >>> c = Claim("a", "demo", "12.34", "mm", "demo", "rel:0.01", "printed", "reproduce", "why")
+        >>> c.matches(12.45), c.matches(12.5), c.matches(float("nan"))
+        (True, False, False)
+        """
         kind = self.kind
         if kind == "bool":
             return bool(value) == (self.published.strip().lower() == "true")
@@ -365,8 +568,24 @@ class Claim:
         return None
 
     def reachable(self) -> bool:
-        """Whether the published value lies inside the swept range of a reconstruction
-        (some plausible value of what the paper leaves out could give it)."""
+        """Whether the published value lies inside the swept range of a reconstruction.
+
+        That is, some plausible value of what the paper leaves out could give it: a number inside the
+        range (or matching one of its ends), a predicate that holds (or fails) in some samples, a
+        category among the outcomes.
+
+        Returns
+        -------
+        bool
+            False when no robustness record was given.
+
+        Examples
+        --------
+        >>> c = Claim("a", "demo", "12.34", "mm", "demo", "", "reconstruction", "inconclusive", "why")
+        >>> c.robustness = Robustness(inputs={"k": [1, 2, "a range"]}, samples=8, central=11.0, range=(10.0, 13.0))
+        >>> c.reachable()
+        True
+        """
         rob = self.robustness
         if rob is None:
             return False
@@ -383,8 +602,11 @@ class Claim:
 
     @property
     def outcome(self) -> str | None:
-        """What the check found, before comparison with ``expect``: ``reproduced``,
-        ``inconclusive`` or ``discrepancy`` (``None`` when not checked)."""
+        """What the check found, before comparison with ``expect`` (``None`` when not checked).
+
+        ``reproduced``, ``inconclusive`` or ``discrepancy``; ``unswept`` for a reconstruction that does
+        not reproduce and has no robustness record.
+        """
         if not self.checked:
             return None
         if self.matches(self.reproduced) or self.reading is not None:
@@ -428,7 +650,14 @@ class Claim:
         return evidence_class(self.status, self.basis, self.note)
 
     def tolerance_text(self) -> str:
-        """The tolerance in words, for the report."""
+        """The tolerance in words, for the report.
+
+        Returns
+        -------
+        str
+            ``±h (printed)``, ``±h (printed) ±b (input rounding)``, ``rel:x``/``abs:x``, ``exact`` (a bool)
+            or ``same category``.
+        """
         kind = self.kind
         if kind != "number":
             return "exact" if kind == "bool" else "same category"
@@ -442,7 +671,15 @@ class Claim:
         return f"{tol_kind}:{amount:g}"
 
     def to_dict(self) -> dict:
-        """The JSON record of ``report()``."""
+        """The JSON record of ``report()``.
+
+        Returns
+        -------
+        dict
+            The row's columns with the recomputed value (plain Python; a non-finite float as text), the
+            tolerance in words, status, evidence class, reason, ``same_as``, and the readings and the
+            robustness record when given.
+        """
         value = self.reproduced
         if hasattr(value, "item"):  # numpy scalar
             value = value.item()
@@ -475,12 +712,36 @@ class Claim:
 def load_claims(path: str | Path) -> list[Claim]:
     """Read and validate a ``claims.csv``.
 
-    Raises :class:`ClaimsError` naming the file, the row and the problem:
-    a missing column, an empty or duplicate id, an unknown ``expect`` or
-    ``basis``, ``inconclusive`` on a row whose basis is not
-    ``reconstruction``, a malformed tolerance, a tolerance on a non-numeric
-    claim, or a missing ``note`` where one is required (a non-empty
-    tolerance, ``discrepancy``, ``inconclusive`` or ``unavailable``).
+    Parameters
+    ----------
+    path : path
+        The claims table (UTF-8 CSV with the :data:`REQUIRED_COLUMNS`).
+
+    Returns
+    -------
+    list of Claim
+        The rows, unchecked, in file order.
+
+    Raises
+    ------
+    ClaimsError
+        Naming the file, the row and the problem: no such file, a missing column, a row with more fields
+        than columns, an empty or duplicate id, an empty ``published``, an unknown ``expect`` or ``basis``,
+        ``inconclusive`` on a row whose basis is not ``reconstruction``, a malformed tolerance, a tolerance
+        on a non-numeric claim, a missing ``note`` where one is required (a non-empty tolerance,
+        ``discrepancy``, ``inconclusive`` or ``unavailable``), a "Same finding as" naming no other row, or
+        an empty table.
+
+    Examples
+    --------
+        >>> import pathlib, tempfile
+        >>> f = pathlib.Path(tempfile.mkdtemp()) / "claims.csv"
+        >>> _ = f.write_text("id,quantity,published,unit,source,tolerance,basis,expect,note\\n"
+        ...                  "a,demo,1.5,,demo,abs:2,printed,reproduce,\\n")
+        >>> load_claims(f)  # doctest: +ELLIPSIS
+        Traceback (most recent call last):
+        ...
+        mechrepro.book.claims.ClaimsError: ...claims.csv:2: a: a note is required with a tolerance or expect='reproduce'
     """
     path = Path(path)
     if not path.is_file():
@@ -551,6 +812,26 @@ class Claims:
     output_dir : path, optional
         Where :meth:`report` writes ``<paper>.json``; nothing is written if
         ``None``.
+
+    Raises
+    ------
+    ClaimsError
+        When the table breaks the contract (:func:`load_claims`).
+
+    Examples
+    --------
+    >>> import pathlib, tempfile
+    >>> f = pathlib.Path(tempfile.mkdtemp()) / "claims.csv"
+    >>> _ = f.write_text("id,quantity,published,unit,source,tolerance,basis,expect,note\\n"
+    ...                  "t1.a,demo,12.34,mm,Table 1,,printed,reproduce,\\n"
+    ...                  "t1.b,demo,7.19×10^6,N/m,Table 1,,equations,discrepancy,Eq. 3 gives less.\\n")
+    >>> claims = Claims("demo", f)
+    >>> claims.published("t1.b"), claims.published_value("t1.b"), claims.half_unit("t1.a")
+    ('7.19×10^6', 7190000.0, 0.005)
+    >>> _ = claims.check("t1.a", 12.3361)
+    >>> _ = claims.check("t1.b", 5.0e6)
+    >>> claims.counts()["reproduced"], claims.evidence_counts()["contradiction"]
+    (1, 1)
     """
 
     def __init__(self, paper: str, claims_csv: str | Path, output_dir: str | Path | None = None):
@@ -561,8 +842,27 @@ class Claims:
 
     @classmethod
     def for_paper(cls, paper: str, root: str | Path, write: bool = True) -> Claims:
-        """The claims of ``paper`` under the book's ``root`` (``data/<paper>/claims.csv``),
-        writing the report to ``root/_build/claims`` when ``write``."""
+        """The claims of ``paper`` under the book's ``root`` (``data/<paper>/claims.csv``).
+
+        Parameters
+        ----------
+        paper : str
+            The paper's slug.
+        root : path
+            The book's root.
+        write : bool
+            Write the report to ``<root>/_build/claims`` (else nowhere).
+
+        Returns
+        -------
+        Claims
+            The paper's claims, unchecked.
+
+        Raises
+        ------
+        ClaimsError
+            When the table is missing or breaks the contract.
+        """
         root = Path(root)
         out = root / "_build" / "claims" if write else None
         return cls(paper, root / "data" / paper / "claims.csv", out)
@@ -580,49 +880,140 @@ class Claims:
         return len(self._claims)
 
     def published(self, cid: str) -> str:
-        """The printed text of a claim (for captions that compare, never for computing)."""
+        """The printed text of a claim (for captions that compare, never for computing).
+
+        Parameters
+        ----------
+        cid : str
+            The claim's id.
+
+        Returns
+        -------
+        str
+            The ``published`` column as written.
+
+        Raises
+        ------
+        ClaimsError
+            For an unknown id.
+        """
         return self[cid].published
 
     def published_value(self, cid: str) -> float:
-        """The printed number of a claim as a float (``2.24×10^6`` -> 2.24e6): an input of a
-        later step, or a reference in prose; never a result to echo back."""
+        """The printed number of a claim as a float (``7.19×10^6`` -> 7.19e6).
+
+        An input of a later step, or a reference in prose; never a result to echo back.
+
+        Parameters
+        ----------
+        cid : str
+            The claim's id.
+
+        Returns
+        -------
+        float
+            The printed value (the claim's unit).
+
+        Raises
+        ------
+        ClaimsError
+            For an unknown id.
+        ValueError
+            When the claim's published text is not a number.
+        """
         return parse_printed(self[cid].published).value
 
     def half_unit(self, cid: str) -> float:
-        """Half a unit of the last printed digit of claim ``cid`` (the default tolerance):
-        0.005 for ``29.91``, 5000 for ``2.24×10^6``."""
+        """Half a unit of the last printed digit of claim ``cid`` (the default tolerance).
+
+        0.005 for ``12.34``, 5000 for ``7.19×10^6``.
+
+        Parameters
+        ----------
+        cid : str
+            The claim's id.
+
+        Returns
+        -------
+        float
+            The half unit (the claim's unit).
+
+        Raises
+        ------
+        ClaimsError
+            For an unknown id.
+        ValueError
+            When the claim's published text is not a number.
+        """
         return parse_printed(self[cid].published).half_unit
 
     def print_readings(self, cid: str, value: float) -> dict[str, float]:
-        """The two common print conventions of a number, as ``readings=`` for :meth:`check`:
+        """The two common print conventions of a number, as ``readings=`` for :meth:`check`.
+
         ``value`` rounded, or truncated to the printed digits of claim ``cid`` (DESIGN.md:
         a value that matches only when truncated is reproduced, the note saying so).
+
+        Parameters
+        ----------
+        cid : str
+            The claim whose printed digits are used.
+        value : float
+            The recomputed value (the claim's unit).
+
+        Returns
+        -------
+        dict of str to float
+            ``{"rounded": value, "truncated (print convention)": truncated}``.
+
+        Raises
+        ------
+        ClaimsError
+            For an unknown id.
 
         Examples
         --------
         >>> import pathlib, tempfile
         >>> f = pathlib.Path(tempfile.mkdtemp()) / "claims.csv"
         >>> _ = f.write_text("id,quantity,published,unit,source,tolerance,basis,expect,note\\n"
-        ...                  "a,demo,6.42,,demo,,printed,reproduce,\\n")
-        >>> Claims("demo", f).print_readings("a", 6.4276)
-        {'rounded': 6.4276, 'truncated (print convention)': 6.42}
+        ...                  "a,demo,8.63,,demo,,printed,reproduce,\\n")
+        >>> Claims("demo", f).print_readings("a", 8.6376)
+        {'rounded': 8.6376, 'truncated (print convention)': 8.63}
         """
         step = 2 * self.half_unit(cid)
         truncated = math.trunc(value / step) * step
         return {"rounded": value, "truncated (print convention)": float(f"{truncated:.12g}")}  # without float noise
 
     def printed_interval(self, cid: str, low: float = -1.0, high: float = 1.0) -> np.ndarray:
-        """``[value + low h, value + high h]`` of claim ``cid``, ``h`` half a unit of its last printed digit:
-        the interval a printed number stands for (``low=0, high=2`` for a truncated one).
+        """The interval ``[value + low h, value + high h]`` a printed number stands for.
+
+        ``h`` is half a unit of the last printed digit of claim ``cid``; ``low=0, high=2`` gives the
+        interval of a truncated number.
+
+        Parameters
+        ----------
+        cid : str
+            The claim's id.
+        low, high : float
+            The ends, in half units.
+
+        Returns
+        -------
+        numpy.ndarray
+            The two ends (the claim's unit).
+
+        Raises
+        ------
+        ClaimsError
+            For an unknown id.
 
         Examples
         --------
         >>> import pathlib, tempfile
         >>> f = pathlib.Path(tempfile.mkdtemp()) / "claims.csv"
         >>> _ = f.write_text("id,quantity,published,unit,source,tolerance,basis,expect,note\\n"
-        ...                  "a,demo,6.42,,demo,,printed,reproduce,\\n")
+        ...                  "a,demo,8.63,,demo,,printed,reproduce,\\n")
         >>> Claims("demo", f).printed_interval("a").round(6).tolist()
-        [6.415, 6.425]
+        [8.625, 8.635]
         """
         return self.published_value(cid) + np.array([low, high], dtype=float) * self.half_unit(cid)
 
@@ -636,6 +1027,7 @@ class Claims:
         Parameters
         ----------
         result : mechrepro.sweep.SweepResult
+            The sweep.
         outputs : mapping
             Claim id -> the output of ``result`` that tests it.
 
@@ -643,6 +1035,11 @@ class Claims:
         -------
         pandas.DataFrame
             The rows of ``result.frame`` (inputs and outputs) where all claims match.
+
+        Raises
+        ------
+        ClaimsError
+            For an unknown id.
 
         Examples
         --------
@@ -667,7 +1064,9 @@ class Claims:
 
     def check_swept(self, result, outputs: Mapping[str, str], *, readings: Mapping | None = None,
                     flip_points: int = 65) -> None:
-        """Check claims with a sweep: each claim's central value, its :class:`Robustness` record and,
+        """Check claims with a sweep: central value, :class:`Robustness` record and readings of each.
+
+        Each claim gets its output's value at the central choice, the output's robustness record and,
         where the statement has readings, its value under each.
 
         Parameters
@@ -682,6 +1081,13 @@ class Claims:
         flip_points : int
             Resolution of the threshold scan of each predicate
             (:meth:`mechrepro.sweep.SweepResult.robustness`).
+
+        Raises
+        ------
+        ClaimsError
+            As :meth:`check` does (e.g. an unknown id or a claim checked twice).
+        KeyError
+            For an output that ``result`` does not have.
 
         Examples
         --------
@@ -724,6 +1130,11 @@ class Claims:
             ``reading -> value`` under each reasonable reading of an ambiguous
             statement (``value`` is the one we take as central); the claim is
             reproduced when any reading reproduces it.
+
+        Returns
+        -------
+        Claim
+            The claim, now checked (its :attr:`Claim.status` says the verdict).
 
         Raises
         ------
@@ -786,29 +1197,63 @@ class Claims:
         return claim
 
     def records(self) -> list[dict]:
-        """Every claim as a JSON-ready dict, in the order of ``claims.csv``."""
+        """Every claim as a JSON-ready dict, in the order of ``claims.csv``.
+
+        Returns
+        -------
+        list of dict
+            :meth:`Claim.to_dict` of each claim.
+        """
         return [c.to_dict() for c in self]
 
     def counts(self) -> dict[str, int]:
-        """Number of claims per status."""
+        """Number of claims per status.
+
+        Returns
+        -------
+        dict of str to int
+            Status -> count, every one of :data:`STATUSES` present.
+        """
         counts = dict.fromkeys(STATUSES, 0)
         for c in self:
             counts[c.status] += 1
         return counts
 
     def evidence_counts(self, *, findings: bool = False) -> dict[str, int]:
-        """Number of claims per evidence class (:data:`EVIDENCE`): discrepancies split into
-        contradictions of the paper's own numbers and robust disagreements of our reconstruction.
-        With ``findings``, rows that repeat another row's finding are not counted."""
+        """Number of claims per evidence class (:data:`EVIDENCE`).
+
+        Discrepancies are split into contradictions of the paper's own numbers and robust
+        disagreements of our reconstruction.
+
+        Parameters
+        ----------
+        findings : bool
+            Do not count rows that repeat another row's finding (:func:`evidence_counts`).
+
+        Returns
+        -------
+        dict of str to int
+            Evidence class -> count.
+        """
         return evidence_counts(self.records(), findings=findings)
 
     def verdict(self, discrepancies_label: str | None = None) -> str:
-        """The verdict box of the paper (HTML, which MyST passes through): the counts in the
-        split by evidence (reproduced; contradictions in the paper's own numbers; robust
-        disagreements of our reconstruction; inconclusive; unavailable; any FAILED), then one
-        line per finding (discrepancy, inconclusive or FAILED: printed against ours and the
-        first sentence of its note), each linked to its row of the claims table.
-        ``discrepancies_label`` (a MyST label) links the list to the notebook's diagnoses.
+        """The verdict box of the paper (HTML, which MyST passes through).
+
+        The counts in the split by evidence (reproduced; contradictions in the paper's own numbers;
+        robust disagreements of our reconstruction; inconclusive; unavailable; any FAILED), then one
+        line per finding (discrepancy, inconclusive or FAILED: printed against ours and the first
+        sentence of its note), each linked to its row of the claims table.
+
+        Parameters
+        ----------
+        discrepancies_label : str, optional
+            A MyST label of the notebook's diagnoses, linked from the list of findings.
+
+        Returns
+        -------
+        str
+            The HTML of the box, ending in a newline.
         """
         from .render import verdict_html
 
@@ -821,7 +1266,14 @@ class Claims:
         return verdict_html(self.records(), self.paper, title, href) + "\n"
 
     def table(self):
-        """The comparison as a pandas DataFrame."""
+        """The comparison as a pandas DataFrame.
+
+        Returns
+        -------
+        pandas.DataFrame
+            One row per claim: id, quantity, published, reproduced (as text, empty when unchecked), unit,
+            tolerance, source, basis, status, reason, note.
+        """
         import pandas as pd
 
         cols = ["id", "quantity", "published", "reproduced", "unit", "tolerance", "source", "basis", "status", "reason",
@@ -833,7 +1285,13 @@ class Claims:
         return df
 
     def write_json(self) -> Path | None:
-        """Write ``<output_dir>/<paper>.json`` (if an output dir is set)."""
+        """Write ``<output_dir>/<paper>.json`` (if an output dir is set).
+
+        Returns
+        -------
+        pathlib.Path or None
+            The file written (atomically, through a temporary file), or None without an output dir.
+        """
         if self.output_dir is None:
             return None
         self.output_dir.mkdir(parents=True, exist_ok=True)
@@ -844,11 +1302,16 @@ class Claims:
         return out
 
     def report(self):
-        """Write the JSON report and return the claims table for display (compact HTML: id,
-        quantity, printed, ours, status, basis; the note one click away; filters by evidence;
-        one anchor per row).
+        """Write the JSON report and return the claims table for display.
 
-        Never raises on a failed claim: the reader wants to see the table.
+        The table is compact HTML: id, quantity, printed, ours, status, basis; the note one click
+        away; filters by evidence; one anchor per row. Never raises on a failed claim: the reader
+        wants to see the table.
+
+        Returns
+        -------
+        IPython.display.HTML
+            The claims table (:func:`mechrepro.book.render.claims_table_html`).
         """
         from IPython.display import HTML
 
@@ -864,7 +1327,25 @@ _SENTENCE_END = re.compile(r"(?<!\bEq)(?<!\bEqs)(?<!\bSec)(?<!\bSecs)(?<!\bFig)(
 
 
 def first_sentence(text: str) -> str:
-    """The first sentence of a note (up to the first '. ' or the end)."""
+    """The first sentence of a note (up to the first '. ' or the end).
+
+    A full stop after an abbreviation of the papers (Eq., Sec., Fig., e.g., ...) does not end it.
+
+    Parameters
+    ----------
+    text : str
+        The note.
+
+    Returns
+    -------
+    str
+        Its first sentence, whitespace collapsed.
+
+    Examples
+    --------
+    >>> first_sentence("Eq. 3 gives a smaller value. The input is printed rounded.")
+    'Eq. 3 gives a smaller value.'
+    """
     text = " ".join(text.split())
     m = _SENTENCE_END.search(text)
     return text if m is None else text[: m.start() + 1]

@@ -91,7 +91,7 @@ class Notebook:
 
     def glue_printed(self, prefix: str = "pub_") -> None:
         """Glue the printed text of every claim as ``<prefix><id with '.' -> '_'>``, exponents as
-        superscripts (``2.24×10^6`` -> ``2.24×10⁶``), for quoting the paper in prose."""
+        superscripts (``7.19×10^6`` -> ``7.19×10⁶``), for quoting the paper in prose."""
         from .render import pretty_printed
 
         for c in self.claims:

@@ -74,8 +74,8 @@ def format_like(published: str, value) -> str:
 
     A bool prints as ``true``/``false``, a category as itself, a missing value as an en dash.
 
-    >>> format_like("29.91", 29.91437), format_like("2.24×10^6", 2158123.0), format_like("6.42e-13", 6.4276e-13)
-    ('29.914', '2.158×10⁶', '6.428e-13')
+    >>> format_like("12.34", 12.34437), format_like("7.19×10^6", 7185123.0), format_like("8.63e-13", 8.6376e-13)
+    ('12.344', '7.185×10⁶', '8.638e-13')
     >>> format_like("100", 99.96), format_like("true", False), format_like("1.5", None)
     ('100.0', 'false', '–')
     """
@@ -109,10 +109,10 @@ def format_like(published: str, value) -> str:
 
 
 def pretty_printed(published: str) -> str:
-    """The printed text with a caret exponent written as superscripts (``2.24×10^6`` -> ``2.24×10⁶``).
+    """The printed text with a caret exponent written as superscripts (``7.19×10^6`` -> ``7.19×10⁶``).
 
-    >>> pretty_printed("3.23×10^-5"), pretty_printed("29.91")
-    ('3.23×10⁻⁵', '29.91')
+    >>> pretty_printed("9.41×10^-5"), pretty_printed("12.34")
+    ('9.41×10⁻⁵', '12.34')
     """
     return re.sub(r"(×\s*10)\s*\^\s*([-+−]?\d+)", lambda m: m.group(1) + m.group(2).replace("−", "-").replace(
         "+", "").translate(_SUP), published)
