@@ -50,7 +50,7 @@ FIGURE_STYLE = {
 class Notebook:
     """What a paper notebook needs: its slug, folders and claims.
 
-    Attributes
+    Parameters
     ----------
     paper : str
         The paper's slug.
@@ -68,7 +68,17 @@ class Notebook:
     claims: Claims
 
     def glue(self, name: str, value, display: bool = False):
-        """``myst_nb.glue`` with numpy scalars turned into Python numbers (so format specs work)."""
+        """``myst_nb.glue`` with numpy scalars turned into Python numbers (so format specs work).
+
+        Parameters
+        ----------
+        name : str
+            The glue key, referenced from the prose (``{glue:text}`name:.3f```).
+        value : object
+            The value (its unit is the prose's business).
+        display : bool
+            Also display the value in the cell's output.
+        """
         from myst_nb import glue as _glue
 
         if isinstance(value, np.generic):
@@ -76,34 +86,85 @@ class Notebook:
         _glue(name, value, display=display)
 
     def glue_all(self, **values) -> None:
-        """Glue several values at once: ``nb.glue_all(kc0=kc0, kp=kp)``."""
+        """Glue several values at once: ``nb.glue_all(kc0=kc0, kp=kp)``.
+
+        Parameters
+        ----------
+        **values : dict
+            Glue key -> value, each glued as :meth:`glue` does (not displayed).
+        """
         for name, value in values.items():
             self.glue(name, value)
 
     def glue_sweep(self, prefix: str, result) -> None:
-        """Glue the summary of a sweep for the prose: ``<prefix>_<output>_<statistic>`` for each
-        statistic of :meth:`mechrepro.sweep.SweepResult.summary` that the output has (``central``,
-        ``min``, ``max`` for a number; ``central``, ``fraction`` for a predicate)."""
+        """Glue the summary of a sweep for the prose as ``<prefix>_<output>_<statistic>``.
+
+        One key for each statistic of :meth:`mechrepro.sweep.SweepResult.summary` that the output
+        has (``central``, ``min``, ``max`` for a number; ``central``, ``fraction`` for a predicate).
+
+        Parameters
+        ----------
+        prefix : str
+            The first part of every key.
+        result : mechrepro.sweep.SweepResult
+            The sweep.
+        """
         for output, row in result.summary().iterrows():
             for key, value in row.items():
                 if value is not None and not (isinstance(value, float) and np.isnan(value)):
                     self.glue(f"{prefix}_{output}_{key.split()[0]}", value)
 
     def glue_printed(self, prefix: str = "pub_") -> None:
-        """Glue the printed text of every claim as ``<prefix><id with '.' -> '_'>``, exponents as
-        superscripts (``7.19×10^6`` -> ``7.19×10⁶``), for quoting the paper in prose."""
+        """Glue the printed text of every claim as ``<prefix><id with '.' -> '_'>``, for quoting in prose.
+
+        Exponents are written as superscripts (``7.19×10^6`` -> ``7.19×10⁶``).
+
+        Parameters
+        ----------
+        prefix : str
+            The first part of every key.
+        """
         from .render import pretty_printed
 
         for c in self.claims:
             self.glue(prefix + c.id.replace(".", "_"), pretty_printed(c.published))
 
     def glue_published(self, names: dict[str, str]) -> None:
-        """Glue the printed text of claims (``glue name -> claim id``) for quoting in prose."""
+        """Glue the printed text of claims (``glue name -> claim id``) for quoting in prose.
+
+        Parameters
+        ----------
+        names : dict of str to str
+            Glue key -> claim id.
+
+        Raises
+        ------
+        ClaimsError
+            For an unknown claim id.
+        """
         for name, cid in names.items():
             self.glue(name, self.claims.published(cid))
 
     def published(self, cid: str) -> float:
-        """The printed number of a claim (an input of a later step, or a reference in prose)."""
+        """The printed number of a claim (an input of a later step, or a reference in prose).
+
+        Parameters
+        ----------
+        cid : str
+            The claim's id.
+
+        Returns
+        -------
+        float
+            The printed value (the claim's unit), never a result to echo back.
+
+        Raises
+        ------
+        ClaimsError
+            For an unknown claim id.
+        ValueError
+            When the claim's published text is not a number.
+        """
         return self.claims.published_value(cid)
 
 
@@ -127,11 +188,25 @@ def setup(paper: str, root: str | os.PathLike = "..", claims_dir: str | os.PathL
     Returns
     -------
     Notebook
+        The paper's slug, root and data folder and its claims (reporting to the claims folder).
 
     Raises
     ------
     FileNotFoundError
         If ``<root>/data/<paper>/claims.csv`` does not exist.
+    ClaimsError
+        If the claims table breaks the contract (:func:`mechrepro.book.claims.load_claims`).
+
+    Examples
+    --------
+    >>> import pathlib, tempfile
+    >>> root = pathlib.Path(tempfile.mkdtemp())
+    >>> (root / "data" / "01-demo").mkdir(parents=True)
+    >>> _ = (root / "data" / "01-demo" / "claims.csv").write_text(
+    ...     "id,quantity,published,unit,source,tolerance,basis,expect,note\\na,demo,1.5,mm,demo,,printed,reproduce,\\n")
+    >>> nb = setup("01-demo", root, root / "out", style=False)
+    >>> nb.published("a"), nb.data == root / "data" / "01-demo"
+    (1.5, True)
     """
     root = Path(root)
     data = root / "data" / paper

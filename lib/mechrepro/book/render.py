@@ -52,13 +52,50 @@ _BASIS_SHORT = {"printed": "printed", "equations": "eqs.", "reconstruction": "re
 
 
 def record_evidence(rec: dict) -> str:
-    """The evidence class of a claim record (its ``evidence`` field, or derived from status and basis)."""
+    """The evidence class of a claim record (its ``evidence`` field, or derived from status and basis).
+
+    Parameters
+    ----------
+    rec : dict
+        A claim record of the JSON report (``status``, and ``evidence``, ``basis``, ``note`` when present).
+
+    Returns
+    -------
+    str
+        A key of :data:`mechrepro.book.claims.EVIDENCE`.
+
+    Raises
+    ------
+    ValueError
+        For a record without ``evidence`` whose status is unknown.
+
+    Examples
+    --------
+    >>> record_evidence({"status": "discrepancy", "basis": "reconstruction"}), record_evidence({"evidence": "FAILED"})
+    ('disagreement', 'FAILED')
+    """
     return rec.get("evidence") or evidence_class(rec["status"], rec.get("basis", "printed"), rec.get("note", ""))
 
 
 def claim_anchor(paper: str, cid: str) -> str:
     """The HTML id of a claim's row: ``claim-<paper>-<id>`` with characters outside ``[A-Za-z0-9._-]`` as ``-``.
 
+    Parameters
+    ----------
+    paper : str
+        The paper's slug.
+    cid : str
+        The claim's id.
+
+    Returns
+    -------
+    str
+        The anchor (without ``#``).
+
+    Examples
+    --------
+    >>> claim_anchor("01-demo", "table 2/row a")
+    'claim-01-demo-table-2-row-a'
     >>> claim_anchor("05-spot-weld-gage-rr", "table6.operators.F")
     'claim-05-spot-weld-gage-rr-table6.operators.F'
     """
@@ -74,6 +111,20 @@ def format_like(published: str, value) -> str:
 
     A bool prints as ``true``/``false``, a category as itself, a missing value as an en dash.
 
+    Parameters
+    ----------
+    published : str
+        The printed text whose notation (decimals, exponent style) is followed.
+    value : float, bool, str or None
+        The recomputed value.
+
+    Returns
+    -------
+    str
+        The value as text (``.4g`` when the printed text is not a number).
+
+    Examples
+    --------
     >>> format_like("12.34", 12.34437), format_like("7.19×10^6", 7185123.0), format_like("8.63e-13", 8.6376e-13)
     ('12.344', '7.185×10⁶', '8.638e-13')
     >>> format_like("100", 99.96), format_like("true", False), format_like("1.5", None)
@@ -111,6 +162,18 @@ def format_like(published: str, value) -> str:
 def pretty_printed(published: str) -> str:
     """The printed text with a caret exponent written as superscripts (``7.19×10^6`` -> ``7.19×10⁶``).
 
+    Parameters
+    ----------
+    published : str
+        The number as printed in ``claims.csv``.
+
+    Returns
+    -------
+    str
+        The same text, any ``×10^n`` written ``×10ⁿ``.
+
+    Examples
+    --------
     >>> pretty_printed("9.41×10^-5"), pretty_printed("12.34")
     ('9.41×10⁻⁵', '12.34')
     """
@@ -159,6 +222,16 @@ def claims_table_html(records: list[dict], paper: str) -> str:
         The claims report (``Claims.records()``).
     paper : str
         The paper's slug (for the row anchors and the filter ids).
+
+    Returns
+    -------
+    str
+        The HTML: filter buttons by evidence class, a legend, and the table with one anchored row per claim.
+
+    Raises
+    ------
+    ValueError
+        For a record of unknown status.
     """
     counts = dict.fromkeys(EVIDENCE, 0)
     for rec in records:
@@ -211,6 +284,35 @@ def verdict_html(records: list[dict], paper: str, title: str, diagnoses_href: st
     A finding is a claim whose status is ``discrepancy``, ``inconclusive`` or ``FAILED``; its line reads
     "printed X, ours Y: <first sentence of the note>" and is cut to one line on the page (the full text is
     its tooltip and the row's note).
+
+    Parameters
+    ----------
+    records : list of dict
+        The claims report (``Claims.records()``).
+    paper : str
+        The paper's slug (for the links to the rows).
+    title : str
+        The box's title.
+    diagnoses_href : str, optional
+        A link to the notebook's diagnoses, shown next to the findings.
+
+    Returns
+    -------
+    str
+        The HTML of an admonition: ``tip`` without discrepancies, ``important`` with some, ``danger`` when a
+        claim FAILED.
+
+    Raises
+    ------
+    ValueError
+        For a record of unknown status.
+
+    Examples
+    --------
+    >>> box = verdict_html([{"id": "a", "status": "reproduced", "published": "1.5", "reproduced": 1.5}],
+    ...                    "01-demo", "Verdict: 1 of 1")
+    >>> box.startswith('<div class="admonition tip mr-verdict">'), "Findings" in box
+    (True, False)
     """
     counts = dict.fromkeys(EVIDENCE, 0)
     for rec in records:
