@@ -66,8 +66,33 @@ KERNEL_START_TIMEOUT = 300  # s; papermill's 60 s is too short for a loaded mach
 
 
 def find_root(start: str | Path | None = None) -> Path:
-    """The book's root: the nearest folder at or above ``start`` holding
-    ``_config.yml`` and ``notebooks/``."""
+    """The book's root: the nearest folder at or above ``start`` holding ``_config.yml`` and ``notebooks/``.
+
+    Parameters
+    ----------
+    start : path, optional
+        Where to start looking (default: the current folder).
+
+    Returns
+    -------
+    pathlib.Path
+        The root (resolved).
+
+    Raises
+    ------
+    FileNotFoundError
+        When no folder at or above ``start`` is a book root.
+
+    Examples
+    --------
+    >>> import pathlib, tempfile
+    >>> root = pathlib.Path(tempfile.mkdtemp()).resolve()
+    >>> (root / "notebooks").mkdir()
+    >>> _ = (root / "_config.yml").write_text("title: demo")
+    >>> (root / "data" / "01-demo").mkdir(parents=True)
+    >>> find_root(root / "data" / "01-demo") == root
+    True
+    """
     here = Path(start or Path.cwd()).resolve()
     for d in (here, *here.parents):
         if (d / "_config.yml").is_file() and (d / "notebooks").is_dir():
@@ -76,14 +101,55 @@ def find_root(start: str | Path | None = None) -> Path:
 
 
 def list_papers(root: Path) -> list[str]:
-    """Slugs of the notebooks that exist, in journal order."""
+    """Slugs of the notebooks that exist, in journal order.
+
+    Parameters
+    ----------
+    root : pathlib.Path
+        The book's root.
+
+    Returns
+    -------
+    list of str
+        The stems of ``notebooks/NN-*.ipynb``, sorted.
+    """
     return sorted(p.stem for p in (root / "notebooks").glob("[0-9][0-9]-*.ipynb"))
 
 
 def select_papers(root: Path, wanted: list[str]) -> list[str]:
     """Resolve slugs or numbers against the existing notebooks.
 
-    Raises ``ValueError`` naming an unknown or ambiguous paper.
+    Parameters
+    ----------
+    root : pathlib.Path
+        The book's root.
+    wanted : list of str
+        Slugs (``05-spot-weld-gage-rr``, a trailing ``.ipynb`` or a folder allowed) or numbers (``5``,
+        ``05``); empty for every notebook.
+
+    Returns
+    -------
+    list of str
+        The slugs, in the order asked, each once.
+
+    Raises
+    ------
+    ValueError
+        Naming an unknown or ambiguous paper and the available ones.
+
+    Examples
+    --------
+    >>> import pathlib, tempfile
+    >>> root = pathlib.Path(tempfile.mkdtemp())
+    >>> (root / "notebooks").mkdir()
+    >>> for slug in ("01-first", "02-second"):
+    ...     _ = (root / "notebooks" / f"{slug}.ipynb").write_text("{}")
+    >>> select_papers(root, ["2", "01-first.ipynb", "02"])
+    ['02-second', '01-first']
+    >>> select_papers(root, ["07"])
+    Traceback (most recent call last):
+    ...
+    ValueError: paper '07' has no notebook; available: 01-first, 02-second
     """
     available = list_papers(root)
     if not wanted:
@@ -107,6 +173,22 @@ def parse_value(text: str):
 
     The command line uses the typed rules of :func:`mechrepro.book.parameters.coerce`;
     this loose reading is what a default of ``None`` accepts.
+
+    Parameters
+    ----------
+    text : str
+        The value as typed.
+
+    Returns
+    -------
+    int, float, bool, None or str
+        The first reading that parses: ``true``/``false``, ``none``/``null`` (any case), an int, a float,
+        else the text itself.
+
+    Examples
+    --------
+    >>> parse_value("3"), parse_value("2e-3"), parse_value("False"), parse_value("null"), parse_value("hann")
+    (3, 0.002, False, None, 'hann')
     """
     low = text.strip().lower()
     if low in ("true", "false"):
@@ -122,8 +204,15 @@ def parse_value(text: str):
 
 
 def default_jobs() -> int:
-    """Notebooks run at once: the cores this process may use (``sched_getaffinity``, so a
-    container's CPU limit counts), at least 1."""
+    """Notebooks run at once: the cores this process may use, at least 1.
+
+    ``sched_getaffinity`` where it exists, so a container's CPU limit counts; else ``os.cpu_count()``.
+
+    Returns
+    -------
+    int
+        The number of notebooks to run side by side.
+    """
     try:
         return max(1, len(os.sched_getaffinity(0)))
     except (AttributeError, OSError):
@@ -132,7 +221,27 @@ def default_jobs() -> int:
 
 @dataclass
 class RunResult:
-    """Outcome of one notebook: run, or restored from the cache."""
+    """Outcome of one notebook: run, or restored from the cache.
+
+    Parameters
+    ----------
+    paper : str
+        The paper's slug.
+    seconds : float
+        Wall time of the run (or of the restore), s.
+    error : str
+        Why the notebook failed to run (empty when it ran).
+    problems : list of str
+        The claims whose status differs from their ``expect`` (:func:`compare_claims`).
+    counts : dict
+        Number of claims per status.
+    cached : bool
+        Restored from the cache rather than run.
+    why : str
+        Why it ran (``"forced"``, ``"not cached yet"``, ``"library changed"``, ...), or the cached run's time.
+    log : str
+        The kernel's log file, when it ran.
+    """
 
     paper: str
     seconds: float
@@ -145,15 +254,32 @@ class RunResult:
 
     @property
     def ok(self) -> bool:
+        """True when the notebook ran and every claim has the status its ``expect`` says."""
         return not self.error and not self.problems
 
 
 def compare_claims(claims_csv: Path, claims_json: Path) -> tuple[list[str], dict]:
     """Compare a notebook's claims report with its ``claims.csv``.
 
-    Returns ``(problems, counts)``: one line per claim whose status differs
-    from its ``expect`` (or that is missing from the report), and the number
-    of claims per status.
+    Parameters
+    ----------
+    claims_csv : pathlib.Path
+        The paper's ``data/<paper>/claims.csv``.
+    claims_json : pathlib.Path
+        The report the notebook wrote.
+
+    Returns
+    -------
+    tuple
+        ``(problems, counts)``: one line per claim whose status differs from its ``expect`` (or that is
+        missing from the report, or in the report only), and the number of claims per status.
+
+    Raises
+    ------
+    ClaimsError
+        When ``claims.csv`` breaks the contract.
+    json.JSONDecodeError
+        When the report is not JSON.
     """
     expected = {c.id: c.expect for c in load_claims(claims_csv)}
     if not claims_json.is_file():
@@ -192,6 +318,25 @@ def kernel_environment(build: Path, claims_dir: Path) -> dict[str, str]:
       ``claims_dir`` parameter, when it has one, gets the same folder as a relative path);
     * ``PYTHONUTF8=1``: files are read and written as UTF-8 whatever the user's locale;
     * ``PYDEVD_DISABLE_FILE_VALIDATION=1``: no debugger warning in the kernel's log.
+
+    Parameters
+    ----------
+    build : pathlib.Path
+        The build folder.
+    claims_dir : pathlib.Path
+        Where the claims reports go.
+
+    Returns
+    -------
+    dict of str to str
+        Variable -> value.
+
+    Examples
+    --------
+    >>> from pathlib import Path
+    >>> env = kernel_environment(Path("/b"), Path("/b/claims"))
+    >>> env["PYTHONHASHSEED"], env["MECHREPRO_CLAIMS_DIR"], env["IPYTHONDIR"]
+    ('0', '/b/claims', '/b/ipython')
     """
     env = {
         "PYTHONHASHSEED": "0",
@@ -264,8 +409,32 @@ def _strip_machine_paths(executed: Path, root: Path) -> None:
 
 
 def runner_parameters(root: Path, paper: str, build: Path, declared) -> dict:
-    """The parameters the runner injects: ``claims_dir`` relative to the notebook's folder,
-    if the notebook's ``parameters`` cell declares it."""
+    """The parameters the runner injects: ``claims_dir`` relative to the notebook's folder, if declared.
+
+    Parameters
+    ----------
+    root : pathlib.Path
+        The book's root.
+    paper : str
+        The paper's slug.
+    build : pathlib.Path
+        The build folder (its ``claims/`` receives the report).
+    declared : container of str
+        The names the notebook's ``parameters`` cell declares.
+
+    Returns
+    -------
+    dict
+        ``{"claims_dir": <relative path>}``, or empty when the notebook does not declare it.
+
+    Examples
+    --------
+    >>> from pathlib import Path
+    >>> runner_parameters(Path("/book"), "01-demo", Path("/book/_build"), {"claims_dir": None})
+    {'claims_dir': '../_build/claims'}
+    >>> runner_parameters(Path("/book"), "01-demo", Path("/book/_build"), {})
+    {}
+    """
     if "claims_dir" not in declared:
         return {}
     return {"claims_dir": _relative(build / "claims", root / "notebooks")}
@@ -277,6 +446,23 @@ def run_notebook(root: Path, paper: str, build: Path, parameters: dict) -> RunRe
     ``parameters`` are the user's (already checked); the runner adds its own
     (:func:`runner_parameters`). The kernel's own output goes to
     ``<build>/logs/<paper>.log``.
+
+    Parameters
+    ----------
+    root : pathlib.Path
+        The book's root.
+    paper : str
+        The paper's slug.
+    build : pathlib.Path
+        The build folder (``executed/``, ``claims/``, ``logs/`` below it).
+    parameters : dict
+        The user's parameter values (checked values, not text).
+
+    Returns
+    -------
+    RunResult
+        Wall time, any error (a failing cell or kernel; never raised), the claims that differ from their
+        ``expect`` and the counts per status.
     """
     import papermill as pm
 
@@ -357,7 +543,23 @@ def _format_counts(counts: dict) -> str:
 
 
 def progress_line(r: RunResult) -> str:
-    """One line for one notebook: ran or cached, wall time, verdict, claims counts."""
+    """One line for one notebook: ran or cached, wall time, verdict, claims counts.
+
+    Parameters
+    ----------
+    r : RunResult
+        The notebook's result.
+
+    Returns
+    -------
+    str
+        The line (why it ran, in parentheses, when it ran).
+
+    Examples
+    --------
+    >>> print(progress_line(RunResult("01-demo", 12.3, counts={"reproduced": 4, "discrepancy": 1}, why="forced")))
+    01-demo                          ran      12.3 s  ok     4 reproduced, 1 discrepancy  (forced)
+    """
     state = "cached" if r.cached else "ran"
     verdict = "ok" if r.ok else ("ERROR" if r.error else "CLAIMS")
     line = f"{r.paper:32s} {state:6s} {r.seconds:6.1f} s  {verdict:6s} {_format_counts(r.counts)}"
@@ -367,7 +569,18 @@ def progress_line(r: RunResult) -> str:
 
 
 def summarize(results: list[RunResult]) -> str:
-    """One line per notebook (:func:`progress_line`), each followed by its problems."""
+    """One line per notebook (:func:`progress_line`), each followed by its problems.
+
+    Parameters
+    ----------
+    results : list of RunResult
+        The notebooks' results.
+
+    Returns
+    -------
+    str
+        The lines; an error and each problem indented under its notebook's line.
+    """
     lines = []
     for r in results:
         lines.append(progress_line(r))
@@ -396,8 +609,12 @@ def run(root: Path, papers: list[str], build: Path, parameters: dict, *, jobs: i
 
     Parameters
     ----------
-    root, papers, build :
-        The book's root, the slugs, the output folder.
+    root : pathlib.Path
+        The book's root.
+    papers : list of str
+        The slugs (:func:`select_papers`).
+    build : pathlib.Path
+        The output folder.
     parameters : dict
         Parameter values for every notebook (checked values, not text).
     jobs : int
@@ -414,6 +631,11 @@ def run(root: Path, papers: list[str], build: Path, parameters: dict, *, jobs: i
         The library folder of the cache key (default: the imported ``mechrepro``).
     say : callable, optional
         Where the lines go (default: ``print``).
+
+    Returns
+    -------
+    list of RunResult
+        One per paper, in the order of ``papers``.
 
     Raises
     ------
@@ -483,7 +705,21 @@ def _restore(root: Path, paper: str, build: Path, entry, seconds: float) -> RunR
 
 @dataclass(frozen=True)
 class VerdictChange:
-    """A claim whose status differs between the default run and the robustness run."""
+    """A claim whose status differs between the default run and the robustness run.
+
+    Parameters
+    ----------
+    paper : str
+        The paper's slug.
+    claim : str
+        The claim's id.
+    default : str
+        Its status in the default run (``missing`` when absent).
+    robust : str
+        Its status in the robustness run (``missing`` when absent).
+    detail : str
+        The published and reproduced values (and the swept range), for the message.
+    """
 
     paper: str
     claim: str
@@ -496,8 +732,35 @@ class VerdictChange:
 
 
 def compare_verdicts(paper: str, default_json: Path, robust_json: Path) -> list[VerdictChange]:
-    """Claims whose status differs between two claims reports of one paper (a claim
-    missing from one of them counts as a change)."""
+    """Claims whose status differs between two claims reports of one paper.
+
+    A claim missing from one of them counts as a change (status ``missing``); a missing report
+    counts as empty.
+
+    Parameters
+    ----------
+    paper : str
+        The paper's slug.
+    default_json : pathlib.Path
+        The claims report of the default run.
+    robust_json : pathlib.Path
+        The claims report of the robustness run.
+
+    Returns
+    -------
+    list of VerdictChange
+        In the order of the default report, then the claims only the robustness report has.
+
+    Examples
+    --------
+    >>> import json, pathlib, tempfile
+    >>> d = pathlib.Path(tempfile.mkdtemp())
+    >>> rec = {"id": "a", "published": "1.5", "reproduced": 1.49, "status": "reproduced"}
+    >>> _ = (d / "default.json").write_text(json.dumps([rec]))
+    >>> _ = (d / "robust.json").write_text(json.dumps([rec | {"status": "inconclusive"}]))
+    >>> [str(c) for c in compare_verdicts("01-demo", d / "default.json", d / "robust.json")]
+    ["01-demo: a: reproduced -> inconclusive (published '1.5', reproduced 1.49)"]
+    """
 
     def load(path):
         if not path.is_file():
@@ -528,6 +791,27 @@ def robustness(root: Path, papers: list[str], build: Path, parameters: dict, job
     count into ``build`` (from the cache when unchanged), and with ``factor``
     times it into ``build/robustness``.
 
+    Parameters
+    ----------
+    root : pathlib.Path
+        The book's root.
+    papers : list of str
+        The slugs; those without a ``robustness_samples`` parameter are skipped.
+    build : pathlib.Path
+        The output folder of the default run.
+    parameters : dict
+        Parameter values for every notebook.
+    jobs : int
+        Notebooks executed at once.
+    factor : int
+        The robustness run's multiple of the sample count.
+    force : bool
+        Execute even when the cache has the run.
+    paper_parameters : dict, optional
+        Per-paper values, over ``parameters``.
+    say : callable, optional
+        Where the lines go (default: ``print``).
+
     Returns
     -------
     changes : list of VerdictChange
@@ -536,6 +820,12 @@ def robustness(root: Path, papers: list[str], build: Path, parameters: dict, job
         Both runs' results (default first).
     swept : list of str
         The papers that were swept.
+
+    Raises
+    ------
+    ParameterError
+        When a notebook's ``robustness_samples`` is not a positive int, or a notebook does not declare a
+        given parameter.
     """
     say = say or print
     paper_parameters = dict(paper_parameters or {})
@@ -572,6 +862,20 @@ def _shown(path: Path) -> str:
 
 
 def main(argv: list[str] | None = None) -> int:
+    """The command line ``python -m mechrepro.reproduce`` (see the module docstring).
+
+    Parameters
+    ----------
+    argv : list of str, optional
+        The arguments (default: ``sys.argv[1:]``).
+
+    Returns
+    -------
+    int
+        The exit status: 0 when every notebook ran and every claim has its expected status (with
+        ``--robustness``: when no notebook failed and no verdict changed), 1 otherwise, 2 for a usage error
+        (no book root, an unknown paper or parameter, ``--factor`` below 2).
+    """
     ap = argparse.ArgumentParser(prog="python -m mechrepro.reproduce", description=__doc__.split("\n\n")[0],
                                  epilog="Details: the module docstring of mechrepro.book.reproduce and the README.")
     ap.add_argument("papers", nargs="*", metavar="PAPER", help="slugs or numbers (default: every notebook)")
