@@ -38,7 +38,26 @@ STATUS_COLOURS = {"reproduced": "#4caf50", "discrepancy": "#ffb300", "inconclusi
 
 
 def notebook_title(path: Path) -> str:
-    """The first Markdown heading of a notebook (its title)."""
+    """The first Markdown heading of a notebook (its title).
+
+    Parameters
+    ----------
+    path : pathlib.Path
+        The notebook (``.ipynb``).
+
+    Returns
+    -------
+    str
+        The text of the first ``# `` heading of a Markdown cell, or the file's stem when there is none.
+
+    Examples
+    --------
+    >>> import json, pathlib, tempfile
+    >>> nb = pathlib.Path(tempfile.mkdtemp()) / "01-demo.ipynb"
+    >>> _ = nb.write_text(json.dumps({"cells": [{"cell_type": "markdown", "source": ["Intro\\n", "# 01 A title\\n"]}]}))
+    >>> notebook_title(nb)
+    '01 A title'
+    """
     nb = json.loads(path.read_text(encoding="utf-8"))
     for cell in nb.get("cells", []):
         if cell.get("cell_type") == "markdown":
@@ -49,12 +68,41 @@ def notebook_title(path: Path) -> str:
 
 
 def claims_label(paper: str) -> str:
-    """The MyST label of a notebook's claims-table section."""
+    """The MyST label of a notebook's claims-table section.
+
+    Parameters
+    ----------
+    paper : str
+        The paper's slug.
+
+    Returns
+    -------
+    str
+        ``claims-<paper>``.
+    """
     return f"claims-{paper}"
 
 
 def load_reports(claims_dir: Path, papers: list[str]) -> dict[str, list[dict]]:
-    """The claims report of each paper (``<claims_dir>/<paper>.json``)."""
+    """The claims report of each paper (``<claims_dir>/<paper>.json``).
+
+    Parameters
+    ----------
+    claims_dir : pathlib.Path
+        The folder of the claims reports.
+    papers : list of str
+        The slugs.
+
+    Returns
+    -------
+    dict
+        Slug -> its list of claim records, in the order of ``papers``.
+
+    Raises
+    ------
+    FileNotFoundError
+        When a paper has no report (naming the command that writes it).
+    """
     reports = {}
     for paper in papers:
         path = claims_dir / f"{paper}.json"
@@ -65,6 +113,28 @@ def load_reports(claims_dir: Path, papers: list[str]) -> dict[str, list[dict]]:
 
 
 def status_counts(records: list[dict]) -> dict[str, int]:
+    """Number of claim records per status.
+
+    Parameters
+    ----------
+    records : list of dict
+        Claim records (each with a ``status``).
+
+    Returns
+    -------
+    dict of str to int
+        Status -> count, every status of :data:`~mechrepro.book.claims.STATUSES` present.
+
+    Raises
+    ------
+    KeyError
+        For a record without a ``status``.
+
+    Examples
+    --------
+    >>> status_counts([{"status": "reproduced"}, {"status": "reproduced"}, {"status": "unavailable"}])["reproduced"]
+    2
+    """
     counts = dict.fromkeys(STATUSES, 0)
     for rec in records:
         counts[rec["status"]] += 1
@@ -72,7 +142,20 @@ def status_counts(records: list[dict]) -> dict[str, int]:
 
 
 def discrepancies_label(paper: str, notebook: Path) -> str:
-    """The label of a notebook's discrepancies section, or of its claims table if it has none."""
+    """The label of a notebook's discrepancies section, or of its claims table if it has none.
+
+    Parameters
+    ----------
+    paper : str
+        The paper's slug.
+    notebook : pathlib.Path
+        The notebook, searched for the MyST target ``(discrepancies-<paper>)=``.
+
+    Returns
+    -------
+    str
+        ``discrepancies-<paper>`` or ``claims-<paper>``.
+    """
     label = f"discrepancies-{paper}"
     return label if f"({label})=" in notebook.read_text(encoding="utf-8") else claims_label(paper)
 
@@ -86,7 +169,25 @@ def _totals(reports: dict[str, list[dict]]) -> dict[str, int]:
 
 
 def headline_markdown(reports: dict[str, list[dict]]) -> str:
-    """One sentence of the scoreboard's totals, for the landing page, in the split by evidence."""
+    """One sentence of the scoreboard's totals, for the landing page, in the split by evidence.
+
+    Parameters
+    ----------
+    reports : dict
+        Slug -> its claim records (:func:`load_reports`).
+
+    Returns
+    -------
+    str
+        MyST Markdown: the numbers of claims reproduced, contradicting, disagreeing, inconclusive and
+        unavailable (and FAILED, if any), ending with a link to the scoreboard.
+
+    Examples
+    --------
+    >>> text = headline_markdown({"01-demo": [{"status": "reproduced"}, {"status": "unavailable"}]})
+    >>> text[:72]
+    'So far 1 of the seven papers are reproduced here, with 2 published claim'
+    """
     t = _totals(reports)
     distinct = dict.fromkeys(EVIDENCE, 0)
     for records in reports.values():
@@ -111,7 +212,21 @@ def headline_markdown(reports: dict[str, list[dict]]) -> str:
 
 
 def rerun_markdown(paper: str, notebook: Path) -> str:
-    """The "Rerun this paper" box of a paper page: the command and the parameters with their defaults."""
+    """The "Rerun this paper" box of a paper page: the command and the parameters with their defaults.
+
+    Parameters
+    ----------
+    paper : str
+        The paper's slug.
+    notebook : pathlib.Path
+        Its notebook (the source, whose ``parameters`` cell is read).
+
+    Returns
+    -------
+    str
+        A MyST dropdown admonition: the ``make`` commands and a table of the parameters (the runner's own
+        left out).
+    """
     from .parameters import notebook_parameters
 
     params = notebook_parameters(notebook)
@@ -132,8 +247,28 @@ def rerun_markdown(paper: str, notebook: Path) -> str:
 
 
 def example_markdown(reports: dict[str, list[dict]]) -> str:
-    """A worked example of the printed-precision rule, taken from this build's claims reports:
-    the first reproduced claim printed with decimals and checked at printed precision."""
+    """A worked example of the printed-precision rule, taken from this build's claims reports.
+
+    The first reproduced claim printed with decimals and checked at printed precision.
+
+    Parameters
+    ----------
+    reports : dict
+        Slug -> its claim records (:func:`load_reports`).
+
+    Returns
+    -------
+    str
+        One paragraph of Markdown, or ``""`` when no claim qualifies.
+
+    Examples
+    --------
+    >>> rec = {"id": "t1.a", "quantity": "a length", "source": "Table 1", "published": "12.34",
+    ...        "reproduced": 12.3361, "status": "reproduced", "tolerance": "±0.005 (printed)"}
+    >>> text = example_markdown({"01-demo": [rec]})
+    >>> text[:62], text[-41:]
+    ('For example, paper 01 prints a length (Table 1) as `12.34`; it', '`t1.a` is reproduced; 12.35 would not be.')
+    """
     for paper, records in reports.items():
         for rec in records:
             pub, value = rec["published"], rec["reproduced"]
@@ -150,7 +285,20 @@ def example_markdown(reports: dict[str, list[dict]]) -> str:
 
 
 def papers_markdown(papers_csv: Path, reports: dict[str, list[dict]]) -> str:
-    """The seven papers of the issue, each linked to its notebook (with its verdict) or marked as not yet done."""
+    """The seven papers of the issue, each linked to its notebook (with its verdict) or marked as not yet done.
+
+    Parameters
+    ----------
+    papers_csv : pathlib.Path
+        ``book/papers.csv`` (columns ``slug``, ``title`` and optionally ``bibkey``).
+    reports : dict
+        Slug -> its claim records (:func:`load_reports`).
+
+    Returns
+    -------
+    str
+        A Markdown table, one row per paper.
+    """
     import csv
 
     lines = ["| # | paper | reproduction |", "|---|---|---|"]
@@ -172,7 +320,20 @@ def papers_markdown(papers_csv: Path, reports: dict[str, list[dict]]) -> str:
 
 
 def scoreboard_chart(reports: dict[str, list[dict]], path: Path) -> Path:
-    """A stacked bar chart of the claims of each paper by evidence class, written as SVG."""
+    """A stacked bar chart of the claims of each paper by evidence class, written as SVG.
+
+    Parameters
+    ----------
+    reports : dict
+        Slug -> its claim records (:func:`load_reports`).
+    path : pathlib.Path
+        The SVG file to write (the same data give the same bytes).
+
+    Returns
+    -------
+    pathlib.Path
+        ``path``.
+    """
     import matplotlib
 
     matplotlib.use("Agg")
@@ -200,9 +361,35 @@ def scoreboard_chart(reports: dict[str, list[dict]], path: Path) -> Path:
 
 def scoreboard_markdown(claims_dir: Path, papers: list[str], titles: dict[str, str],
                         labels: dict[str, str] | None = None, chart: str = "") -> str:
-    """The scoreboard as MyST Markdown: counts per paper and in total in the split by evidence,
-    each paper linked to its claims table, then every finding (discrepancy or inconclusive) with
-    printed against ours and its note's first sentence, linked to its row of the claims table."""
+    """The scoreboard as MyST Markdown: counts per paper and in total, then every finding.
+
+    Counts are in the split by evidence, each paper linked to its claims table; every finding
+    (discrepancy, inconclusive or FAILED) is listed with printed against ours and its note's first
+    sentence, linked to its row of the claims table.
+
+    Parameters
+    ----------
+    claims_dir : pathlib.Path
+        The folder of the claims reports.
+    papers : list of str
+        The slugs, in table order.
+    titles : dict of str to str
+        Slug -> the notebook's title (the link text; defaults to the slug).
+    labels : dict of str to str, optional
+        Slug -> the label of its discrepancies section (not used by the table).
+    chart : str
+        MyST of a figure placed between the table and the findings (none if empty).
+
+    Returns
+    -------
+    str
+        The Markdown.
+
+    Raises
+    ------
+    FileNotFoundError
+        When a paper has no claims report.
+    """
     heads = ["reproduced", "calibration targets", "paper contradicts itself", "our model disagrees", "inconclusive",
              "unavailable", "FAILED"]
     lines = ['<div class="mr-table-wrap">', "", "| paper | " + " | ".join(heads) + " | total |",
@@ -243,9 +430,22 @@ def scoreboard_markdown(claims_dir: Path, papers: list[str], titles: dict[str, s
 
 
 def stage_notebook(src: Path, dest: Path, paper: str, root: Path) -> None:
-    """Copy one executed notebook for the site: the "Rerun this paper" box after its title,
-    papermill's injected-parameters cell removed from the page, and no machine path left in its
-    metadata (the page offers the notebook for download)."""
+    """Copy one executed notebook for the site, with the "Rerun this paper" box after its title.
+
+    Papermill's injected-parameters cell is removed from the page, and no machine path is left in
+    its metadata (the page offers the notebook for download).
+
+    Parameters
+    ----------
+    src : pathlib.Path
+        The executed notebook.
+    dest : pathlib.Path
+        Where the staged copy is written.
+    paper : str
+        The paper's slug.
+    root : pathlib.Path
+        The book's root (the source notebook's parameters fill the box).
+    """
     import nbformat
 
     nb = nbformat.read(src, as_version=4)
@@ -287,7 +487,30 @@ def _site_config(root: Path, site: Path) -> None:
 
 
 def stage(root: Path, build: Path) -> Path:
-    """Copy the book's sources and the executed notebooks into ``<build>/site``."""
+    """Copy the book's sources and the executed notebooks into ``<build>/site``.
+
+    The scoreboard, its chart and the landing page's generated parts are written from the claims
+    reports of the build.
+
+    Parameters
+    ----------
+    root : pathlib.Path
+        The book's root.
+    build : pathlib.Path
+        The build folder (``executed/`` and ``claims/`` are read; ``site/`` is replaced).
+
+    Returns
+    -------
+    pathlib.Path
+        The staged site folder.
+
+    Raises
+    ------
+    FileNotFoundError
+        When a notebook has not been executed or has no claims report.
+    ValueError
+        When a page lacks the marker of a generated part.
+    """
     executed = build / "executed"
     papers = list_papers(root)
     missing = [p for p in papers if not (executed / f"{p}.ipynb").is_file()]
@@ -322,7 +545,16 @@ def stage(root: Path, build: Path) -> Path:
 def link_images(html_dir: Path) -> int:
     """Make every image of the built pages a link to its full-resolution file (unless it is one already).
 
-    Returns the number of images linked."""
+    Parameters
+    ----------
+    html_dir : pathlib.Path
+        The built HTML; the images inside each page's ``article`` are linked, in place.
+
+    Returns
+    -------
+    int
+        The number of images linked.
+    """
     from bs4 import BeautifulSoup
 
     linked = 0
@@ -357,8 +589,20 @@ def _fill(root: Path, site: Path, name: str, parts: dict[str, str]) -> None:
 
 
 def build_html(site: Path, html: Path) -> None:
-    """Run Jupyter Book on the staged sources, warnings as errors; move the
-    HTML to ``html``."""
+    """Run Jupyter Book on the staged sources, warnings as errors; move the HTML to ``html``.
+
+    Parameters
+    ----------
+    site : pathlib.Path
+        The staged sources (:func:`stage`).
+    html : pathlib.Path
+        Where the HTML goes (replaced); its images are then linked (:func:`link_images`).
+
+    Raises
+    ------
+    RuntimeError
+        When the build fails (any Sphinx warning fails it).
+    """
     exe = Path(sys.executable).with_name("jupyter-book")
     cmd = [str(exe), "build", str(site), "--warningiserror", "--nitpick", "--keep-going", "--quiet"]
     proc = subprocess.run(cmd, cwd=site)
@@ -371,6 +615,23 @@ def build_html(site: Path, html: Path) -> None:
 
 
 def main(argv: list[str] | None = None) -> int:
+    """The command line ``python -m mechrepro.book``: stage and build the site.
+
+    Parameters
+    ----------
+    argv : list of str, optional
+        The arguments (default: ``sys.argv[1:]``).
+
+    Returns
+    -------
+    int
+        0 when the site was built, 1 when staging or the build failed (the reason on stderr).
+
+    Raises
+    ------
+    FileNotFoundError
+        When no book root is found.
+    """
     ap = argparse.ArgumentParser(prog="python -m mechrepro.book", description=__doc__.split("\n\n")[0])
     ap.add_argument("--root", type=Path, default=None, help="book root (default: found from the current folder)")
     ap.add_argument("--build", type=Path, default=None, help="build folder (default: <root>/_build)")
