@@ -34,7 +34,56 @@ import pytest
 
 # Modules not yet brought to the standard: the test skips them, saying so. The lead empties this set as the
 # modules are documented; a module that passes must leave it (test_pending_modules_still_have_gaps).
+# The counts are the gaps found when the allowlist was written (`python tests/test_docstrings.py <module>`
+# lists them); the machinery (book.*), validation, doe, sweep, signal.spectra, qft.examples and toolpath.gcode
+# are done and checked.
 PENDING = {
+    # paper 06 (four-valve air engine)
+    "mechrepro.air_engine.components",  # 24 gaps
+    "mechrepro.air_engine.cycle",  # 18 gaps
+    "mechrepro.air_engine.paper",  # 33 gaps
+    "mechrepro.air_engine.plots",  # 11 gaps
+    "mechrepro.air_engine.robustness",  # 15 gaps
+    "mechrepro.air_engine.study",  # 14 gaps
+    "mechrepro.air_engine.unprinted",  # 2 gaps
+    # paper 03 (cracked rotor, HHMS)
+    "mechrepro.cracked_rotor",  # 56 gaps
+    # paper 03's figures
+    "mechrepro.cracked_rotor_plots",  # 4 gaps
+    # paper 05 (gage R&R)
+    "mechrepro.gage_rr",  # 42 gaps
+    # paper 04 (lattice gears)
+    "mechrepro.gear",  # 47 gaps
+    # paper 02 (collector heat pump)
+    "mechrepro.heat_pump",  # 14 gaps
+    # paper 03 (Hilbert-Huang transform)
+    "mechrepro.hht",  # 21 gaps
+    # paper 01 (hydraulic force control)
+    "mechrepro.hydraulics.design",  # 6 gaps
+    "mechrepro.hydraulics.linear",  # 15 gaps
+    "mechrepro.hydraulics.nonlinear",  # 13 gaps
+    "mechrepro.hydraulics.qft_problem",  # 12 gaps
+    "mechrepro.hydraulics.sizing",  # 4 gaps
+    "mechrepro.hydraulics.stiffness",  # 20 gaps
+    "mechrepro.hydraulics.system",  # 8 gaps
+    "mechrepro.hydraulics.valve",  # 9 gaps
+    # paper 07 (incremental sheet forming)
+    "mechrepro.isf",  # 7 gaps
+    # QFT toolbox (paper 01), apart from qft.examples
+    "mechrepro.qft.bounds",  # 43 gaps
+    "mechrepro.qft.controllers",  # 5 gaps
+    "mechrepro.qft.design",  # 8 gaps
+    "mechrepro.qft.plants",  # 5 gaps
+    "mechrepro.qft.plot",  # 2 gaps
+    "mechrepro.qft.specs",  # 5 gaps
+    "mechrepro.qft.verification",  # 5 gaps
+    # paper 03 (rotor model)
+    "mechrepro.rotor",  # 27 gaps
+    # step inputs and step-response measures (signal.spectra is done)
+    "mechrepro.signal.steps",  # 6 gaps
+    # paper 07's tool paths, apart from toolpath.gcode
+    "mechrepro.toolpath.frustum",  # 2 gaps
+    "mechrepro.toolpath.writers",  # 7 gaps
 }
 
 VALIDATION_CHECKS = {"finite", "nonnegative", "positive", "check_fields"}
@@ -295,7 +344,20 @@ def test_the_checker_finds_the_gaps_it_should():
         """
         return x + y
 
+    def validates(x):
+        """Check a length.
+
+        Parameters
+        ----------
+        x : float
+            A length, m.
+        """
+        from mechrepro.validation import positive
+
+        positive("x", x)
+
     assert list(check_function("f", undocumented)) == ["f: no docstring"]
+    assert list(check_function("f", validates)) == ["f: no Raises section (it raises or validates its input)"]
     assert list(check_function("f", documented)) == []
     assert list(check_function("f", half)) == ["f: parameter 'x' has no type ('name : type')",
                                                "f: parameter 'y' not documented", "f: no Returns section"]

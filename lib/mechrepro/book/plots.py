@@ -39,6 +39,26 @@ def robustness_chart(claims: Claims, ids=None, ax=None):
     -------
     matplotlib.figure.Figure or None
         ``None`` when there is nothing to draw.
+
+    Examples
+    --------
+    >>> import pathlib, tempfile
+    >>> import matplotlib
+    >>> matplotlib.use("Agg")
+    >>> from mechrepro.book.claims import Robustness
+    >>> f = pathlib.Path(tempfile.mkdtemp()) / "claims.csv"
+    >>> _ = f.write_text("id,quantity,published,unit,source,tolerance,basis,expect,note\\n"
+    ...                  "a,demo,12.34,mm,demo,,reconstruction,inconclusive,an unprinted gap\\n")
+    >>> claims = Claims("demo", f)
+    >>> robustness_chart(claims) is None  # nothing checked yet
+    True
+    >>> rob = Robustness(inputs={"gap": [0.1, 0.3, "typical gaps"]}, samples=16, central=11.0, range=(10.0, 13.0))
+    >>> _ = claims.check("a", 11.0, robustness=rob)
+    >>> fig = robustness_chart(claims)
+    >>> fig.axes[0].get_xlabel()[:22]
+    'value / printed value '
+    >>> import matplotlib.pyplot as plt
+    >>> plt.close(fig)
     """
     import matplotlib.pyplot as plt
 
