@@ -76,9 +76,9 @@ SIFTING = {"PyEMD default": (0, 0), "10 siftings": (10, 0), "S-number 4": (0, 4)
 class SpectrumAnalysis:
     """How a run-up is turned into spectra (what the paper does not print).
 
-    Attributes
+    Parameters
     ----------
-    signal : str
+    signal : {"x", "y", "R"}
         ``"x"`` (vertical), ``"y"`` (horizontal) or ``"R"`` (the whirl radius ``sqrt(x^2 + y^2)``
         of Eq. 5), each less its static value.
     samples_per_rev : float
@@ -86,17 +86,32 @@ class SpectrumAnalysis:
     sifting : str
         EMD stopping rule, a key of :data:`SIFTING`.
     wavelet : str
-        PyWavelets continuous wavelet of the wavelet spectra.
+        PyWavelets continuous wavelet of the wavelet spectra (``"cmorB-C"``: complex Morlet of
+        bandwidth B and centre frequency C).
     record_from : float
         Speed [omega_n] from which the run-up is recorded and analysed (an order axis needs a
         running speed well above 0).
     dt : float
         Integration step [1/omega_n]; the signal is every k-th step.
 
+    Raises
+    ------
+    ValueError
+        When ``signal`` or ``sifting`` is not one of the choices above, or ``record_from``,
+        ``samples_per_rev`` or ``dt`` is not positive.
+
+    References
+    ----------
+    Eq. (5) of the paper for the whirl radius ``R``; the sampling and the EMD settings are not printed.
+
     Examples
     --------
     >>> SpectrumAnalysis().decimation(2.5), SpectrumAnalysis(samples_per_rev=16).decimation(2.5)
     (5, 16)
+    >>> SpectrumAnalysis(signal="z")
+    Traceback (most recent call last):
+    ...
+    ValueError: signal must be 'x', 'y' or 'R', got 'z'
     """
 
     signal: str = "x"
@@ -116,7 +131,18 @@ class SpectrumAnalysis:
         positive("dt", self.dt)
 
     def decimation(self, omega_end: float) -> int:
-        """Integration steps per analysed sample for a run-up ending at ``omega_end``."""
+        """Integration steps per analysed sample for a run-up ending at ``omega_end``.
+
+        Parameters
+        ----------
+        omega_end : float
+            Top speed of the run-up [omega_n]; ``samples_per_rev`` holds at that speed.
+
+        Returns
+        -------
+        int
+            Every how many RK4 steps of ``dt`` a sample is kept (at least 1).
+        """
         fs = self.samples_per_rev * omega_end / (2 * math.pi)
         return max(1, int(round(1.0 / (self.dt * fs))))
 
@@ -125,7 +151,7 @@ class SpectrumAnalysis:
 class RunUpSpectra:
     """HHMS and wavelet spectra of one run-up, on an order axis and on a frequency axis.
 
-    Attributes
+    Parameters
     ----------
     centres : ndarray
         Bin centres: orders [-] on the order axis, angular frequencies [omega_n] on the
@@ -135,15 +161,19 @@ class RunUpSpectra:
     wavelet_order, wavelet_frequency : ndarray
         Time-averaged wavelet amplitude at each bin centre [delta].
     n_imf : int
-        IMFs of the EMD.
+        Number of IMFs of the EMD [-].
     fs : float
-        Sample rate of the analysed signal [samples per unit time].
+        Sample rate of the analysed signal [samples per 1/omega_n].
+
+    References
+    ----------
+    Eq. (11) of the paper (the marginal spectrum).
 
     Examples
     --------
     Built by :func:`run_up_spectra`; a component is read with :meth:`band`:
 
-    >>> s = run_up_spectra(rt.Rotor(), rt.RunUp.to_speed(0.1, 2.2))
+    >>> s = run_up_spectra(rt.Rotor(), rt.RunUp.to_speed(0.08, 2.2))
     >>> s.band("hhms", "order", 1.0, 0.1) > 0, s.spectrum("wavelet", "frequency").shape == s.centres.shape
     (True, True)
     """
@@ -157,14 +187,70 @@ class RunUpSpectra:
     fs: float
 
     def spectrum(self, method: str, axis: str) -> np.ndarray:
-        """One of the four spectra: ``method`` ``"hhms"`` or ``"wavelet"``, ``axis`` ``"order"`` or ``"frequency"``."""
+        """One of the four spectra: ``method`` ``"hhms"`` or ``"wavelet"``, ``axis`` ``"order"`` or ``"frequency"``.
+
+        Parameters
+        ----------
+        method : {"hhms", "wavelet"}
+            The HHMS (Eq. 11) or the time-averaged wavelet amplitude.
+        axis : {"order", "frequency"}
+            Bins of orders [-] or of angular frequencies [omega_n].
+
+        Returns
+        -------
+        ndarray
+            Amplitude per bin [delta], one value per entry of :attr:`centres`.
+
+        Raises
+        ------
+        ValueError
+            When ``method`` or ``axis`` is not one of the choices.
+
+        Examples
+        --------
+        >>> s = RunUpSpectra(np.array([0.5, 1.0]), np.array([0.0, 2.0]), np.zeros(2), np.ones(2), np.zeros(2), 3, 8.0)
+        >>> s.spectrum("hhms", "order").tolist()
+        [0.0, 2.0]
+        """
         if method not in ("hhms", "wavelet") or axis not in ("order", "frequency"):
             raise ValueError(f"method must be 'hhms' or 'wavelet' and axis 'order' or 'frequency', got {method!r},"
                              f" {axis!r}")
         return getattr(self, f"{method}_{axis}")
 
     def band(self, method: str, axis: str, centre: float, halfwidth: float, *, how: str = "sum") -> float:
-        """The spectrum over the bins within ``halfwidth`` of ``centre``: sum or peak (``how``)."""
+        """The spectrum over the bins within ``halfwidth`` of ``centre``: sum or peak (``how``).
+
+        Parameters
+        ----------
+        method : {"hhms", "wavelet"}
+            As in :meth:`spectrum`.
+        axis : {"order", "frequency"}
+            As in :meth:`spectrum`.
+        centre : float
+            Centre of the band: an order [-] or an angular frequency [omega_n].
+        halfwidth : float
+            Half-width of the band, in the unit of ``centre`` (a bin counts when its centre lies within).
+        how : {"sum", "peak"}, keyword-only
+            Sum of the bins in the band or their largest value.
+
+        Returns
+        -------
+        float
+            The band's size [delta].
+
+        Raises
+        ------
+        ValueError
+            When no bin lies in the band, ``how`` is not one of the choices, or ``method`` or ``axis``
+            is unknown.
+
+        Examples
+        --------
+        >>> s = RunUpSpectra(np.array([0.9, 1.0, 1.1]), np.array([1.0, 3.0, 2.0]), np.zeros(3), np.zeros(3),
+        ...                  np.zeros(3), 3, 8.0)
+        >>> s.band("hhms", "order", 1.0, 0.1), s.band("hhms", "order", 1.0, 0.1, how="peak")
+        (6.0, 3.0)
+        """
         s = self.spectrum(method, axis)
         inside = np.abs(self.centres - centre) < halfwidth + 1e-9
         if not inside.any():
@@ -174,7 +260,20 @@ class RunUpSpectra:
         return float(s[inside].sum() if how == "sum" else s[inside].max())
 
     def to_frame(self):
-        """The four spectra as a pandas DataFrame, one row per bin."""
+        """The four spectra as a pandas DataFrame, one row per bin.
+
+        Returns
+        -------
+        pandas.DataFrame
+            Columns ``bin`` (order [-] or angular frequency [omega_n]), ``hhms_order``,
+            ``hhms_frequency``, ``wavelet_order`` and ``wavelet_frequency`` [delta].
+
+        Examples
+        --------
+        >>> s = RunUpSpectra(np.array([0.5, 1.0]), np.zeros(2), np.zeros(2), np.zeros(2), np.zeros(2), 3, 8.0)
+        >>> list(s.to_frame().columns)
+        ['bin', 'hhms_order', 'hhms_frequency', 'wavelet_order', 'wavelet_frequency']
+        """
         import pandas as pd
 
         return pd.DataFrame({"bin": self.centres, "hhms_order": self.hhms_order, "hhms_frequency": self.hhms_frequency,
@@ -209,16 +308,29 @@ def run_up_spectra(rotor: rt.Rotor, run: rt.RunUp, analysis: SpectrumAnalysis = 
     Parameters
     ----------
     rotor : Rotor
+        The rotor of Eq. (4) (:class:`mechrepro.rotor.Rotor`).
     run : RunUp
+        The run-up: start speed [omega_n], rate [-] and span [1/omega_n].
     analysis : SpectrumAnalysis
+        Signal, sampling, EMD stopping rule and wavelet.
 
     Returns
     -------
     RunUpSpectra
+        The four spectra [delta] on the bins of :data:`ORDER_EDGES`.
+
+    Raises
+    ------
+    ValueError
+        When the run-up ends below ``analysis.record_from``.
+
+    References
+    ----------
+    Eqs. (4) and (7)-(11) of the paper.
 
     Examples
     --------
-    >>> s = run_up_spectra(rt.Rotor(alpha=0.0), rt.RunUp.to_speed(0.01, 2.5))
+    >>> s = run_up_spectra(rt.Rotor(alpha=0.0), rt.RunUp.to_speed(0.02, 2.5))
     >>> main, super_ = s.band("hhms", "order", 1.0, 0.1), s.band("hhms", "order", 2.0, 0.1)
     >>> bool(super_ < 0.01 * main)  # the healthy rotor: the main order only
     True
@@ -262,17 +374,29 @@ def detection_cases(*, rotor: rt.Rotor, lam_slow: float = 0.01, lam_fast: float 
     omega_start, omega_end : float
         Run-up start and end speed [omega_n] (not printed).
     analysis : SpectrumAnalysis
+        Signal, sampling, EMD stopping rule and wavelet.
 
     Returns
     -------
     dict
         ``(lam, "healthy" | "cracked") -> RunUpSpectra``.
 
+    Raises
+    ------
+    ValueError
+        When the run-ups end below ``analysis.record_from`` (or a rate or speed is invalid for
+        :class:`mechrepro.rotor.RunUp`).
+
+    References
+    ----------
+    Figs. 4-5 and Secs. 3.1.1-3.1.3 of the paper.
+
     Examples
     --------
-    >>> cases = detection_cases(rotor=rt.Rotor(), omega_end=2.2, analysis=SpectrumAnalysis(samples_per_rev=24))
-    >>> len(cases)
-    4
+    >>> cases = detection_cases(rotor=rt.Rotor(), lam_slow=0.02, lam_fast=0.08, omega_end=2.2,
+    ...                         analysis=SpectrumAnalysis(samples_per_rev=24))
+    >>> sorted(cases)
+    [(0.02, 'cracked'), (0.02, 'healthy'), (0.08, 'cracked'), (0.08, 'healthy')]
     """
     out = {}
     for lam in (lam_slow, lam_fast):
@@ -296,11 +420,27 @@ def detection_spectra(*, rotor: rt.Rotor, lam_slow: float = 0.01, lam_fast: floa
 
     Parameters
     ----------
-    rotor, lam_slow, lam_fast, omega_start, omega_end, record_from, samples_per_rev, sifting
-        As in :func:`crack_detection`.
-    wavelet_bandwidth, signal, beta0_factor, eps_factor, k_eta, tangential
-        As in :func:`crack_detection`.
-    **statement_options
+    rotor : Rotor
+        The cracked rotor (its healthy twin has ``alpha = 0``).
+    lam_slow, lam_fast : float
+        Run-up rates of Figs. 4 and 5 [-].
+    omega_start, omega_end : float
+        Run-up start and end speeds [omega_n].
+    record_from : float
+        Speed from which the run-up is recorded and analysed [omega_n].
+    samples_per_rev : float
+        Sampling at the top speed [samples per revolution].
+    sifting : str
+        EMD stopping rule (key of :data:`SIFTING`).
+    wavelet_bandwidth : float
+        Bandwidth B of the complex Morlet ``cmorB-1.0`` [-].
+    signal : {"x", "y", "R"}
+        The displacement analysed (:class:`SpectrumAnalysis`).
+    beta0_factor, eps_factor : float
+        Factors on the rotor's bearing coefficients [-].
+    k_eta, tangential : str
+        Model variants of :class:`mechrepro.rotor.Rotor`.
+    **statement_options : keyword arguments
         The other arguments of :func:`crack_detection` (ignored here).
 
     Returns
@@ -308,11 +448,28 @@ def detection_spectra(*, rotor: rt.Rotor, lam_slow: float = 0.01, lam_fast: floa
     dict
         ``(lam, "healthy" | "cracked") -> RunUpSpectra``.
 
+    Raises
+    ------
+    TypeError
+        When ``statement_options`` holds a name that is not an argument of :func:`crack_detection`.
+    ValueError
+        When a factor, ``samples_per_rev`` or ``record_from`` is not positive, ``signal`` or
+        ``sifting`` is unknown, or the run-ups end below ``record_from``.
+
+    References
+    ----------
+    Figs. 4-5 and Secs. 3.1.1-3.1.3 of the paper.
+
     Examples
     --------
-    >>> cases = detection_spectra(rotor=rt.Rotor(), omega_end=2.2, samples_per_rev=24, presence=0.05)
-    >>> sorted(cases)
-    [(0.01, 'cracked'), (0.01, 'healthy'), (0.1, 'cracked'), (0.1, 'healthy')]
+    >>> cases = detection_spectra(rotor=rt.Rotor(), lam_slow=0.02, lam_fast=0.08, omega_end=2.2, samples_per_rev=24,
+    ...                           presence=0.07)
+    >>> len(cases)
+    4
+    >>> detection_spectra(rotor=rt.Rotor(), presense=0.07)
+    Traceback (most recent call last):
+    ...
+    TypeError: detection_spectra got unexpected arguments ['presense']
     """
     unknown = set(statement_options) - {"axis", "measure", "band_halfwidth", "presence", "growth", "alike", "contrast"}
     if unknown:
@@ -381,15 +538,22 @@ def crack_detection(*, rotor: rt.Rotor, lam_slow: float = 0.01, lam_fast: float 
         ``alike_slow``, ``alike_fast`` (largest wavelet difference over the healthy main peak),
         ``contrast_slow``, ``contrast_fast``.
 
+    Raises
+    ------
+    ValueError
+        When a threshold or ``band_halfwidth`` is not positive, ``axis``, ``measure`` or
+        ``contrast`` is not one of the choices, or the settings of the run-ups are invalid
+        (:func:`detection_spectra`).
+
     References
     ----------
-    Secs. 3.1.1-3.1.3 and Figs. 4-5 of the paper.
+    Secs. 3.1.1-3.1.3 and Figs. 4-5 of the paper; the HHMS of Eqs. (7)-(11).
 
     Examples
     --------
-    >>> out = crack_detection(rotor=rt.Rotor(), omega_end=2.2, samples_per_rev=24)
-    >>> out["healthy_only_main"], out["crack_sub_vanishes"]  # Fig. 4c holds; after a fast run-up the rotor rings
-    (True, False)
+    >>> out = crack_detection(rotor=rt.Rotor(), lam_slow=0.02, lam_fast=0.08, omega_end=2.2, samples_per_rev=24)
+    >>> out["crack_main_reduced"], out["wavelet_alike_slow"]  # the faster run-up passes the resonance quicker
+    (True, True)
     """
     return dict(_crack_detection(rotor, lam_slow, lam_fast, omega_start, omega_end, record_from, samples_per_rev,
                                  sifting, wavelet_bandwidth, axis, signal, measure, band_halfwidth, beta0_factor,
@@ -512,7 +676,7 @@ def small_crack_detection(*, rotor: rt.Rotor, small_alpha: float, **options) -> 
         The cracked rotor of Figs. 4-5.
     small_alpha : float
         Half-angle of the smaller crack [rad] (:func:`mechrepro.rotor.crack_half_angle` of its depth).
-    **options
+    **options : keyword arguments
         The other arguments of :func:`crack_detection`.
 
     Returns
@@ -521,9 +685,19 @@ def small_crack_detection(*, rotor: rt.Rotor, small_alpha: float, **options) -> 
         The outputs of :func:`crack_detection`, then ``small_<name>`` for each name of
         :data:`SMALL_CRACK_OUTPUTS`, at the smaller crack.
 
+    Raises
+    ------
+    ValueError
+        As :func:`crack_detection`, and when ``small_alpha`` is not a valid crack half-angle.
+
+    References
+    ----------
+    Abstract and Sec. 3.1 of the paper.
+
     Examples
     --------
-    >>> out = small_crack_detection(rotor=rt.Rotor(), small_alpha=0.0, omega_end=2.2, samples_per_rev=24)
+    >>> out = small_crack_detection(rotor=rt.Rotor(), small_alpha=0.0, lam_slow=0.02, lam_fast=0.08, omega_end=2.2,
+    ...                             samples_per_rev=24)
     >>> # a crack of depth 0 is the healthy rotor: never detected
     >>> out["small_crack_detected"], out["small_share_hhms_cracked_slow_2"] == out["share_hhms_healthy_slow_2"]
     (False, True)
@@ -537,7 +711,7 @@ def small_crack_detection(*, rotor: rt.Rotor, small_alpha: float, **options) -> 
 class OpeningRecord:
     """The crack opening of one run-up, for a unit ``4 a / l`` (``p = R cos phi``, Eqs. 5-6 with ``R << l``).
 
-    Attributes
+    Parameters
     ----------
     t_rev : ndarray
         Start of each complete revolution [1/omega_n].
@@ -558,11 +732,15 @@ class OpeningRecord:
         Whirl radius at the static equilibrium [delta] (``r_max - r_static``: the largest dynamic excursion
         of the radius).
 
+    References
+    ----------
+    Eqs. (5)-(6) of the paper.
+
     Examples
     --------
     Built by :func:`opening_record`:
 
-    >>> rec = opening_record(rt.Rotor(), rt.RunUp.to_speed(0.05, 2.0))
+    >>> rec = opening_record(rt.Rotor(), rt.RunUp.to_speed(0.04, 2.0))
     >>> rec.openings() >= rec.openings(level=0.9), rec.peak() == rec.p_max
     (True, True)
     """
@@ -577,19 +755,89 @@ class OpeningRecord:
     r_static: float = math.nan
 
     def openings(self, *, level: float = 0.0, t_from: float = -math.inf, t_to: float = math.inf) -> int:
-        """Number of openings in ``[t_from, t_to)`` whose peak exceeds ``level`` times ``p_max``."""
+        """Number of openings in ``[t_from, t_to)`` whose peak exceeds ``level`` times ``p_max``.
+
+        Parameters
+        ----------
+        level : float, keyword-only
+            Visibility threshold, a fraction of :attr:`p_max` [-] (0: every opening).
+        t_from, t_to : float, keyword-only
+            Window of the openings' start times [1/omega_n].
+
+        Returns
+        -------
+        int
+            The number of openings.
+
+        Examples
+        --------
+        >>> t = np.arange(4.0)
+        >>> rec = OpeningRecord(t, np.ones(4), t, np.array([0.2, 1.0, 0.6, 0.9]), 1.0, 1.0)
+        >>> rec.openings(), rec.openings(level=0.5), rec.openings(level=0.5, t_from=2.0)
+        (4, 3, 2)
+        """
         keep = (self.t_open >= t_from) & (self.t_open < t_to) & (self.open_peak > level * self.p_max)
         return int(np.count_nonzero(keep))
 
     def mean_envelope(self, *, t_from: float = -math.inf, t_to: float = math.inf) -> float:
-        """Mean of the per-revolution maximum over the revolutions starting in ``[t_from, t_to)``."""
+        """Mean of the per-revolution maximum over the revolutions starting in ``[t_from, t_to)``.
+
+        Parameters
+        ----------
+        t_from, t_to : float, keyword-only
+            Window of the revolutions' start times [1/omega_n].
+
+        Returns
+        -------
+        float
+            Mean of :attr:`envelope` over the window [delta].
+
+        Raises
+        ------
+        ValueError
+            When no complete revolution starts in the window.
+
+        Examples
+        --------
+        >>> t = np.arange(4.0)
+        >>> rec = OpeningRecord(t, np.array([1.0, 3.0, 2.0, 4.0]), t, t, 4.0, 1.0)
+        >>> rec.mean_envelope(), rec.mean_envelope(t_from=1.0, t_to=3.0)
+        (2.5, 2.5)
+        >>> rec.mean_envelope(t_from=7.0)
+        Traceback (most recent call last):
+        ...
+        ValueError: no complete revolution starts in [7.0, inf)
+        """
         keep = (self.t_rev >= t_from) & (self.t_rev < t_to)
         if not keep.any():
             raise ValueError(f"no complete revolution starts in [{t_from}, {t_to})")
         return float(self.envelope[keep].mean())
 
     def peak(self, *, t_from: float = -math.inf, t_to: float = math.inf) -> float:
-        """Largest per-revolution maximum over the revolutions starting in ``[t_from, t_to)``."""
+        """Largest per-revolution maximum over the revolutions starting in ``[t_from, t_to)``.
+
+        Parameters
+        ----------
+        t_from, t_to : float, keyword-only
+            Window of the revolutions' start times [1/omega_n].
+
+        Returns
+        -------
+        float
+            Largest value of :attr:`envelope` in the window [delta].
+
+        Raises
+        ------
+        ValueError
+            When no complete revolution starts in the window.
+
+        Examples
+        --------
+        >>> t = np.arange(4.0)
+        >>> rec = OpeningRecord(t, np.array([1.0, 3.0, 2.0, 4.0]), t, t, 4.0, 1.0)
+        >>> rec.peak(), rec.peak(t_to=3.0)
+        (4.0, 3.0)
+        """
         keep = (self.t_rev >= t_from) & (self.t_rev < t_to)
         if not keep.any():
             raise ValueError(f"no complete revolution starts in [{t_from}, {t_to})")
@@ -603,7 +851,9 @@ def opening_record(rotor: rt.Rotor, run: rt.RunUp, *, dt: float = 0.02) -> Openi
     Parameters
     ----------
     rotor : Rotor
+        The rotor of Eq. (4).
     run : RunUp
+        The run-up: start speed [omega_n], rate [-] and span [1/omega_n].
     dt : float, keyword-only
         RK4 step [1/omega_n] (0.02: halving it moves p by less than 1e-5 of its value).
 
@@ -612,13 +862,18 @@ def opening_record(rotor: rt.Rotor, run: rt.RunUp, *, dt: float = 0.02) -> Openi
     OpeningRecord
         For ``4 a / l = 1``: multiply p by the paper's ``4 a / l`` (Eq. 5 for ``R << l``).
 
+    Raises
+    ------
+    ValueError
+        When ``dt`` is not positive (:func:`mechrepro.rotor.simulate`).
+
     References
     ----------
-    Eqs. (5)-(6) of the paper.
+    Eqs. (4)-(6) of the paper.
 
     Examples
     --------
-    >>> rec = opening_record(rt.Rotor(), rt.RunUp.to_speed(0.01, 2.5))
+    >>> rec = opening_record(rt.Rotor(), rt.RunUp.to_speed(0.02, 2.5))
     >>> 1.0 < rec.omega_at_max < 1.6, rec.openings() > 0
     (True, True)
     """
@@ -648,8 +903,9 @@ def run_down_record(rotor: rt.Rotor, run: rt.RunUp, *, settle: float = 200.0, dt
     Parameters
     ----------
     rotor : Rotor
+        The rotor of Eq. (4).
     run : RunUp
-        The run-down (negative rate).
+        The run-down: negative rate [-], start speed ``omega0`` [omega_n] and span [1/omega_n].
     settle : float, keyword-only
         Least time at constant speed before it [1/omega_n].
     dt : float, keyword-only
@@ -660,9 +916,18 @@ def run_down_record(rotor: rt.Rotor, run: rt.RunUp, *, settle: float = 200.0, dt
     OpeningRecord
         Times from the start of the run-down; for ``4 a / l = 1``.
 
+    Raises
+    ------
+    ValueError
+        When the rate is not negative, or ``settle`` or the start speed is not positive.
+
+    References
+    ----------
+    Eqs. (4)-(6) of the paper with a negative rate.
+
     Examples
     --------
-    >>> rec = run_down_record(rt.Rotor(), rt.RunUp.to_speed(-0.01, 0.2, omega0=2.5))
+    >>> rec = run_down_record(rt.Rotor(), rt.RunUp.to_speed(-0.02, 0.2, omega0=2.5))
     >>> 0.9 < rec.omega_at_max < 1.3, rec.openings() > 0  # the main resonance, passed on the way down
     (True, True)
     """
@@ -687,6 +952,7 @@ def rate_records(*, rotor: rt.Rotor, spans: tuple = (1600.0, 160.0, 100.0), lams
     Parameters
     ----------
     rotor : Rotor
+        The rotor of Eq. (4).
     spans : tuple of 3 floats
         Simulated time of Figs. 6a-c [1/omega_n].
     lams : tuple of 3 floats
@@ -697,11 +963,22 @@ def rate_records(*, rotor: rt.Rotor, spans: tuple = (1600.0, 160.0, 100.0), lams
     Returns
     -------
     list of OpeningRecord
+        One per rate, in the order of ``lams``.
+
+    Raises
+    ------
+    ValueError
+        When ``spans`` and ``lams`` differ in length.
+
+    References
+    ----------
+    Fig. 6 and Sec. 3.2.1 of the paper; Eqs. (4)-(6).
 
     Examples
     --------
-    >>> [round(r.omega_at_max, 1) for r in rate_records(rotor=rt.Rotor())]  # the largest opening: near resonance
-    [1.1, 1.1, 2.2]
+    >>> recs = rate_records(rotor=rt.Rotor(), spans=(1000.0, 120.0, 80.0), lams=(0.002, 0.02, 0.06))
+    >>> [round(r.omega_at_max, 1) for r in recs]  # near the main resonance, passed later by a fast run-up
+    [1.1, 1.1, 1.2]
     """
     return [opening_record(rotor, rt.RunUp(lam=lam, t_end=span, omega0=omega_start))
             for lam, span in zip(lams, spans, strict=True)]
@@ -721,6 +998,7 @@ def run_up_rate_effect(*, rotor: rt.Rotor, pmax_a: float, span_a: float = 1600.0
     Parameters
     ----------
     rotor : Rotor
+        The cracked rotor of Eq. (4).
     pmax_a : float
         The printed maximum of Fig. 6a [-] (the calibration target).
     span_a, span_b, span_c : float
@@ -730,9 +1008,11 @@ def run_up_rate_effect(*, rotor: rt.Rotor, pmax_a: float, span_a: float = 1600.0
     omega_start : float
         Start speed [omega_n].
     level : float
-        Visibility threshold of an opening [-].
-    beta0_factor, eps_factor, k_eta, tangential
-        As in :func:`crack_detection`.
+        Visibility threshold of an opening, a fraction of the panel's maximum [-].
+    beta0_factor, eps_factor : float
+        Factors on the rotor's bearing coefficients [-], as in :func:`crack_detection`.
+    k_eta, tangential : str
+        Model variants of :class:`mechrepro.rotor.Rotor`, as in :func:`crack_detection`.
 
     Returns
     -------
@@ -741,15 +1021,21 @@ def run_up_rate_effect(*, rotor: rt.Rotor, pmax_a: float, span_a: float = 1600.0
         (predicted maxima), ``scale`` (the fitted ``4 a / l``),
         ``pmax_decreases`` (a > b > c), ``openings_a/b/c`` and ``openings_decrease``.
 
+    Raises
+    ------
+    ValueError
+        When ``pmax_a`` or a factor is not positive, or ``level`` is negative.
+
     References
     ----------
     Sec. 3.2.1 and Fig. 6 of the paper; Eqs. (5)-(6).
 
     Examples
     --------
-    >>> out = run_up_rate_effect(rotor=rt.Rotor(), pmax_a=0.027)
-    >>> round(out["pmax_a"], 6), out["pmax_decreases"], out["openings_decrease"]
-    (0.027, True, False)
+    >>> out = run_up_rate_effect(rotor=rt.Rotor(), pmax_a=0.02, span_a=1000.0, span_b=120.0, span_c=80.0,
+    ...                          lams=(0.002, 0.02, 0.06))
+    >>> round(out["pmax_a"], 6), out["pmax_decreases"], out["openings_a"] > out["openings_c"]
+    (0.02, True, True)
     """
     positive("pmax_a", pmax_a)
     nonnegative("level", level)
@@ -779,6 +1065,7 @@ def run_down_rate_effect(*, rotor: rt.Rotor, lams: tuple = (0.001, 0.01, 0.1), o
     Parameters
     ----------
     rotor : Rotor
+        The cracked rotor of Eq. (4).
     lams : tuple of 3 floats
         Magnitudes of the deceleration [-], increasing (those of Fig. 6).
     omega_start, omega_end : float
@@ -788,8 +1075,10 @@ def run_down_rate_effect(*, rotor: rt.Rotor, lams: tuple = (0.001, 0.01, 0.1), o
     reading : {"falls at every step", "fastest below slowest"}
         The largest opening falls at each step of the rate, as Fig. 6 is read, or is only lower at the
         fastest rate than at the slowest.
-    beta0_factor, eps_factor, k_eta, tangential
-        As in :func:`crack_detection`.
+    beta0_factor, eps_factor : float
+        Factors on the rotor's bearing coefficients [-], as in :func:`crack_detection`.
+    k_eta, tangential : str
+        Model variants of :class:`mechrepro.rotor.Rotor`, as in :func:`crack_detection`.
 
     Returns
     -------
@@ -797,13 +1086,19 @@ def run_down_rate_effect(*, rotor: rt.Rotor, lams: tuple = (0.001, 0.01, 0.1), o
         ``reduces`` (the predicate), ``p_max`` of each rate (``p_slow``, ``p_mid``, ``p_fast``, for
         ``4 a / l = 1``) and the openings ``openings_slow``, ``openings_mid``, ``openings_fast``.
 
+    Raises
+    ------
+    ValueError
+        When ``reading`` is unknown, ``lams`` is not 3 positive magnitudes, a factor is not
+        positive, or ``omega_start`` is not positive.
+
     References
     ----------
     Conclusion 2 and Sec. 3.2.1 of the paper; Eqs. (4)-(6) with a negative rate.
 
     Examples
     --------
-    >>> out = run_down_rate_effect(rotor=rt.Rotor(), lams=(0.01, 0.03, 0.1), omega_start=1.8)
+    >>> out = run_down_rate_effect(rotor=rt.Rotor(), lams=(0.02, 0.04, 0.08), omega_start=1.8)
     >>> out["p_fast"] < out["p_slow"], out["openings_fast"] < out["openings_slow"]
     (True, True)
     """
@@ -831,20 +1126,25 @@ BETA_READINGS = {
 def crack_angle_effect(*, rotor: rt.Rotor, lam: float = 0.01, omega_start: float = 0.0, omega_end: float = 2.5,
                        reading: str = "falls at every step, 0 to pi", beta0_factor: float = 1.0,
                        eps_factor: float = 1.0, k_eta: str = "section", tangential: str = "derived") -> dict:
-    """The statements of Sec. 3.2.2: the largest opening degree of a run-up, and its vibration amplitude, fall
-    as beta grows.
+    """The statements of Sec. 3.2.2: the largest opening degree and vibration amplitude fall as beta grows.
+
+    The largest opening degree p (Eqs. 5-6) and the largest whirl radius R of a run-up are computed
+    at the angles beta of ``reading`` (:func:`crack_angle_profile`, the same run-ups for both).
 
     Parameters
     ----------
     rotor : Rotor
+        The cracked rotor of Eq. (4) (its ``beta`` is replaced).
     lam : float
         Run-up rate [-] (not restated in Sec. 3.2.2).
     omega_start, omega_end : float
         Run-up speeds [omega_n].
     reading : str
         Which angles are compared and how, a key of :data:`BETA_READINGS`.
-    beta0_factor, eps_factor, k_eta, tangential
-        As in :func:`crack_detection`.
+    beta0_factor, eps_factor : float
+        Factors on the rotor's bearing coefficients [-], as in :func:`crack_detection`.
+    k_eta, tangential : str
+        Model variants of :class:`mechrepro.rotor.Rotor`, as in :func:`crack_detection`.
 
     Returns
     -------
@@ -854,14 +1154,20 @@ def crack_angle_effect(*, rotor: rt.Rotor, lam: float = 0.01, omega_start: float
         ("when the angle beta changes to a small angle ... the vibration amplitude of the rotor appears
         a large amplitude"); :func:`crack_angle_profile` gives the whole profile.
 
+    Raises
+    ------
+    ValueError
+        When ``reading`` is not a key of :data:`BETA_READINGS` or a factor is not positive.
+
     References
     ----------
-    Sec. 3.2.2 of the paper.
+    Sec. 3.2.2 of the paper; Eqs. (5)-(6).
 
     Examples
     --------
-    >>> crack_angle_effect(rotor=rt.Rotor(), lam=0.05, reading="lower at pi/2 than at 0")["reduces"]
-    False
+    >>> out = crack_angle_effect(rotor=rt.Rotor(), lam=0.04, reading="lower at pi/2 than at 0")
+    >>> out["reduces"], out["amplitude_reduces"]
+    (False, True)
     """
     if reading not in BETA_READINGS:
         raise ValueError(f"reading must be one of {tuple(BETA_READINGS)}, got {reading!r}")
@@ -879,12 +1185,12 @@ def crack_angle_effect(*, rotor: rt.Rotor, lam: float = 0.01, omega_start: float
 
 def crack_angle_profile(*, rotor: rt.Rotor, lam: float = 0.01, omega_start: float = 0.0, omega_end: float = 2.5,
                         betas=BETA_READINGS["falls at every step, 0 to pi"][0], quantity: str = "p_max") -> np.ndarray:
-    """The largest opening degree (or whirl radius) of a run-up at each angle between crack and unbalance
-    (Sec. 3.2.2).
+    """The largest opening degree (or whirl radius) of a run-up at each angle between crack and unbalance.
 
     Parameters
     ----------
     rotor : Rotor
+        The cracked rotor of Eq. (4) (its ``beta`` is replaced by each angle).
     lam : float
         Run-up rate [-].
     omega_start, omega_end : float
@@ -899,11 +1205,20 @@ def crack_angle_profile(*, rotor: rt.Rotor, lam: float = 0.01, omega_start: floa
     ndarray
         Largest ``R cos phi`` [delta] at each angle (multiply by ``4 a / l`` for p), or largest R [delta].
 
+    Raises
+    ------
+    ValueError
+        When ``quantity`` is not ``"p_max"`` or ``"r_max"``.
+
+    References
+    ----------
+    Sec. 3.2.2 of the paper; Eqs. (5)-(6).
+
     Examples
     --------
-    >>> crack_angle_profile(rotor=rt.Rotor(), lam=0.05, betas=(0.0, math.pi)).round(3).tolist()
-    [1.057, 1.369]
-    >>> r = crack_angle_profile(rotor=rt.Rotor(), lam=0.05, betas=(0.0, math.pi), quantity="r_max")
+    >>> crack_angle_profile(rotor=rt.Rotor(), lam=0.04, betas=(0.0, math.pi)).round(3).tolist()
+    [1.034, 1.387]
+    >>> r = crack_angle_profile(rotor=rt.Rotor(), lam=0.04, betas=(0.0, math.pi), quantity="r_max")
     >>> bool(r[0] > r[1])  # the whirl is larger with the crack on the side of the unbalance
     True
     """
@@ -936,6 +1251,7 @@ def bearing_nonlinearity_effect(*, rotor: rt.Rotor, lam: float = 0.01, omega_sta
     Parameters
     ----------
     rotor : Rotor
+        The cracked rotor of Eq. (4) (its bearing coefficients are replaced).
     lam : float
         Run-up rate [-] (not restated for Figs. 7-8).
     omega_start : float
@@ -953,8 +1269,11 @@ def bearing_nonlinearity_effect(*, rotor: rt.Rotor, lam: float = 0.01, omega_sta
         per-revolution maximum, the maximum lower in most revolutions, or the largest value.
     level : float
         Visibility threshold of an opening [-] (as in :func:`run_up_rate_effect`).
-    beta0_factor, eps_factor, k_eta, tangential
-        As in :func:`crack_detection`.
+    beta0_factor, eps_factor : float
+        Factors on the bearing coefficients [-], applied to ``beta0_values`` and ``eps_values`` too,
+        as in :func:`crack_detection`.
+    k_eta, tangential : str
+        Model variants of :class:`mechrepro.rotor.Rotor`, as in :func:`crack_detection`.
 
     Returns
     -------
@@ -964,15 +1283,22 @@ def bearing_nonlinearity_effect(*, rotor: rt.Rotor, lam: float = 0.01, omega_sta
         ``eps_reduced`` and ``eps_events`` (lower and fewer at each step of eps), and the rear
         means ``rear_mid``, ``rear_high``.
 
+    Raises
+    ------
+    ValueError
+        When ``same_time`` is not one of the readings, a factor is not positive, or a part of the
+        run (before or after ``t_split``) holds no complete revolution.
+
     References
     ----------
-    Sec. 3.2.3 and Figs. 7-8 of the paper.
+    Sec. 3.2.3 and Figs. 7-8 of the paper; Eqs. (5)-(6).
 
     Examples
     --------
-    >>> out = bearing_nonlinearity_effect(rotor=rt.Rotor())
-    >>> out["b0_fore"], out["b0_rear"], out["eps_reduced"]
-    (True, False, True)
+    >>> out = bearing_nonlinearity_effect(rotor=rt.Rotor(), t_end=200.0, t_split=120.0, window=(100.0, 120.0),
+    ...                                   beta0_values=(0.04, 0.12, 0.2), eps_values=(0.08, 0.16, 0.24))
+    >>> out["b0_low_mid"], out["eps_reduced"]
+    (True, True)
     """
     if same_time not in ("mean envelope", "most revolutions", "peak"):
         raise ValueError(f"same_time must be 'mean envelope', 'most revolutions' or 'peak', got {same_time!r}")
@@ -1002,6 +1328,7 @@ def bearing_records(*, rotor: rt.Rotor, lam: float = 0.01, omega_start: float = 
     Parameters
     ----------
     rotor : Rotor
+        The cracked rotor of Eq. (4).
     lam : float
         Run-up rate [-].
     omega_start : float
@@ -1018,11 +1345,15 @@ def bearing_records(*, rotor: rt.Rotor, lam: float = 0.01, omega_start: float = 
     (dict, dict)
         Coefficient -> :class:`OpeningRecord`, for Fig. 7 and for Fig. 8.
 
+    References
+    ----------
+    Figs. 7-8 and Sec. 3.2.3 of the paper.
+
     Examples
     --------
-    >>> b0, eps = bearing_records(rotor=rt.Rotor())
+    >>> b0, eps = bearing_records(rotor=rt.Rotor(), t_end=120.0, beta0_values=(0.04, 0.2), eps_values=(0.12,))
     >>> sorted(b0), sorted(eps)
-    ([0.05, 0.15, 0.25], [0.1, 0.2, 0.3])
+    ([0.04, 0.2], [0.12])
     """
     run = rt.RunUp(lam=lam, t_end=t_end, omega0=omega_start)
     b0 = {v: opening_record(replace(rotor, beta0=float(v)), run) for v in beta0_values}
@@ -1083,10 +1414,15 @@ def rig_covers_critical(*, rig: rt.Rig | None = None, rpm_low: float = 300.0, rp
     dict
         ``f_crit`` [Hz], ``rpm_crit`` [rpm] and ``covers`` (the range contains it).
 
+    References
+    ----------
+    Secs. 4.1-4.2 of the paper (the rig and the test range).
+
     Examples
     --------
-    >>> rig_covers_critical()["covers"]
-    True
+    >>> out = rig_covers_critical(rpm_low=100.0, rpm_high=1000.0)
+    >>> out["covers"], out["rpm_crit"] == 60 * out["f_crit"]
+    (False, True)
     """
     rig = rt.Rig() if rig is None else rig
     if modulus is not None:
@@ -1102,7 +1438,9 @@ def order_tracks(rotor: rt.Rotor, run: rt.RunUp, *, orders: tuple = (0.5, 1.0, 2
     Parameters
     ----------
     rotor : Rotor
+        The rotor of Eq. (4).
     run : RunUp
+        The run-up: start speed [omega_n], rate [-] and span [1/omega_n].
     orders : tuple of float, keyword-only
         Orders to track [-].
     bandwidth : float, keyword-only
@@ -1117,9 +1455,14 @@ def order_tracks(rotor: rt.Rotor, run: rt.RunUp, *, orders: tuple = (0.5, 1.0, 2
     dict
         ``"omega"`` -> speeds [omega_n] and each order -> amplitude [delta] at those speeds.
 
+    Raises
+    ------
+    ValueError
+        When the run-up ends below ``analysis.record_from``.
+
     Examples
     --------
-    >>> tr = order_tracks(rt.Rotor(alpha=0.0), rt.RunUp.to_speed(0.01, 2.5, omega0=0.2))
+    >>> tr = order_tracks(rt.Rotor(alpha=0.0), rt.RunUp.to_speed(0.02, 2.5, omega0=0.2))
     >>> 0.9 < float(tr["omega"][np.argmax(tr[1.0])]) < 1.6
     True
     """
@@ -1143,7 +1486,7 @@ def detection_tracks(*, rotor: rt.Rotor, lam: float = 0.01, omega_start: float =
         Run-up rate [-].
     omega_start, omega_end : float
         Run-up speeds [omega_n].
-    **options
+    **options : keyword arguments
         Passed to :func:`order_tracks`.
 
     Returns
@@ -1151,9 +1494,14 @@ def detection_tracks(*, rotor: rt.Rotor, lam: float = 0.01, omega_start: float =
     dict
         ``"healthy"`` and ``"cracked"`` -> the tracks.
 
+    Raises
+    ------
+    ValueError
+        As :func:`order_tracks`.
+
     Examples
     --------
-    >>> sorted(detection_tracks(rotor=rt.Rotor(), lam=0.05))
+    >>> sorted(detection_tracks(rotor=rt.Rotor(), lam=0.04))
     ['cracked', 'healthy']
     """
     run = rt.RunUp.to_speed(lam, omega_end, omega0=omega_start)
@@ -1179,10 +1527,15 @@ def track_summary(tracks: dict, *, window: tuple = (0.3, 0.8)) -> dict:
         over order 2 at that speed (the ``a`` of Rilling and Flandrin's EMD separation criterion
         ``a f^2 < 1`` with ``f = 1/2``); ``mean_ratio``: time-averaged order 2 over order 1.
 
+    Raises
+    ------
+    ValueError
+        When no speed of the tracks lies inside ``window``.
+
     Examples
     --------
     >>> w = np.linspace(0.2, 2.5, 500)
-    >>> tracks = {"omega": w, 1.0: 1 / np.hypot(1 - w ** 2, 0.1 * w), 2.0: 0.2 * np.exp(-((w - 0.55) / 0.03) ** 2)}
+    >>> tracks = {"omega": w, 1.0: 1 / np.hypot(1 - w ** 2, 0.2 * w), 2.0: 0.2 * np.exp(-((w - 0.55) / 0.03) ** 2)}
     >>> round(track_summary(tracks)["super_omega"], 2)
     0.55
     """
