@@ -46,8 +46,6 @@ PENDING = {
     "mechrepro.air_engine.robustness",  # 26 gaps
     "mechrepro.air_engine.study",  # 14 gaps
     "mechrepro.air_engine.unprinted",  # 3 gaps
-    # paper 03's figures
-    "mechrepro.cracked_rotor_plots",  # 4 gaps
     # paper 05's figures
     "mechrepro.gage_plots",  # 1 gap
     # paper 05 (gage R&R)

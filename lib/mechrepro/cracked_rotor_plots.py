@@ -26,8 +26,10 @@ __all__ = ["bearing_figure", "crack_stiffness_figure", "rate_figure", "spectra_f
 
 
 def crack_stiffness_figure(alpha: float):
-    """Eq. (2): the stiffness ``k_zeta / k`` of the breathing crack over the breathing angle, as repaired and as
-    extracted (the second branch with ``sin 4 pi``, a typo of ``sin 4 phi``).
+    """Eq. (2): the stiffness ``k_zeta / k`` of the breathing crack over the breathing angle.
+
+    Drawn as repaired, and as extracted where the crack closes (the second branch with ``sin 4 pi``,
+    a typo of ``sin 4 phi``), over ``-pi/2 <= phi < 3 pi/2``.
 
     Parameters
     ----------
@@ -37,6 +39,16 @@ def crack_stiffness_figure(alpha: float):
     Returns
     -------
     matplotlib.figure.Figure
+        One panel: ``k_zeta / k`` [-] against the breathing angle [deg].
+
+    Raises
+    ------
+    ValueError
+        When ``alpha`` is not a valid crack half-angle (:func:`mechrepro.rotor.crack_stiffness`).
+
+    References
+    ----------
+    Eq. (2) of the paper.
 
     Examples
     --------
@@ -57,8 +69,10 @@ def crack_stiffness_figure(alpha: float):
 
 
 def spectra_figure(cases: Mapping, lam: float, *, band_halfwidth: float = 0.1):
-    """Figs. 4-5: the wavelet spectrum (top) and the HHMS (bottom) on the order axis, healthy (left) and cracked
-    (right), of the run-ups at rate ``lam``; the bands around orders 1/2, 1 and 2 shaded.
+    """Figs. 4-5: the wavelet spectra and the HHMS of the healthy and the cracked run-up on the order axis.
+
+    Wavelet spectrum on top, HHMS below; healthy rotor left, cracked right; the run-ups at rate
+    ``lam``; the bands around orders 1/2, 1 and 2 shaded.
 
     Parameters
     ----------
@@ -66,12 +80,36 @@ def spectra_figure(cases: Mapping, lam: float, *, band_halfwidth: float = 0.1):
         ``(lam, "healthy" | "cracked") -> RunUpSpectra`` (:func:`mechrepro.cracked_rotor.detection_spectra`).
     lam : float
         The run-up rate to draw [-].
-    band_halfwidth : float
+    band_halfwidth : float, keyword-only
         Half-width of the shaded bands [order].
 
     Returns
     -------
     matplotlib.figure.Figure
+        Four panels, amplitude per bin [delta] against the order [-].
+
+    Raises
+    ------
+    ValueError
+        When ``cases`` holds no healthy or no cracked :class:`~mechrepro.cracked_rotor.RunUpSpectra` at ``lam``.
+
+    References
+    ----------
+    Figs. 4-5 of the paper; the HHMS of Eq. (11).
+
+    Examples
+    --------
+    >>> import matplotlib; matplotlib.use("Agg")
+    >>> from mechrepro.cracked_rotor import ORDER_EDGES
+    >>> c = (ORDER_EDGES[:-1] + ORDER_EDGES[1:]) / 2
+    >>> s = RunUpSpectra(c, np.exp(-((c - 1) / 0.04) ** 2), 0 * c, 0.5 + 0 * c, 0 * c, 4, 8.0)
+    >>> fig = spectra_figure({(0.03, "healthy"): s, (0.03, "cracked"): s}, 0.03)
+    >>> [ax.get_title() for ax in fig.axes]
+    ['wavelet, healthy', 'wavelet, cracked', 'HHMS, healthy', 'HHMS, cracked']
+    >>> spectra_figure({(0.03, "healthy"): s}, 0.03)
+    Traceback (most recent call last):
+    ...
+    ValueError: spectra_figure: no cracked run-up at lam = 0.03 in the cases
     """
     for name in ("healthy", "cracked"):
         if not isinstance(cases.get((lam, name)), RunUpSpectra):
@@ -104,13 +142,19 @@ def tracks_figure(tracks: Mapping, lam: float):
     Returns
     -------
     matplotlib.figure.Figure
+        One panel per rotor: amplitude [delta] (log scale) against the running speed [omega_n].
+
+    Raises
+    ------
+    ValueError
+        When ``tracks`` does not hold two entries (one a panel).
 
     Examples
     --------
     >>> import matplotlib; matplotlib.use("Agg")
     >>> w = np.linspace(0.2, 2.5, 50)
     >>> t = {"omega": w, 0.5: w * 0 + 1e-3, 1.0: w * 0 + 1.0, 2.0: w * 0 + 1e-2}
-    >>> len(tracks_figure({"healthy": t, "cracked": t}, 0.01).axes)
+    >>> len(tracks_figure({"healthy": t, "cracked": t}, 0.02).axes)
     2
     """
     fig, axes = plt.subplots(1, 2, figsize=(7.0, 3.4), sharey=True)
@@ -134,12 +178,30 @@ def rate_figure(records: Sequence[OpeningRecord], lams: Sequence[float], *, scal
         One per rate (:func:`mechrepro.cracked_rotor.rate_records`).
     lams : sequence of float
         The rates [-], for the titles.
-    scale : float
+    scale : float, keyword-only
         Factor of ``p`` (the ``4a/l`` fitted on Fig. 6a) [-].
 
     Returns
     -------
     matplotlib.figure.Figure
+        One panel per rate: the largest p per revolution [-] against the time [1/omega_n].
+
+    Raises
+    ------
+    ValueError
+        When ``records`` and ``lams`` differ in length.
+
+    References
+    ----------
+    Fig. 6 of the paper; Eqs. (5)-(6).
+
+    Examples
+    --------
+    >>> import matplotlib; matplotlib.use("Agg")
+    >>> t = np.arange(5.0)
+    >>> rec = OpeningRecord(t, np.array([0.0, 0.4, 1.0, 0.4, 0.0]), t, t, 1.0, 1.0)
+    >>> [ax.get_title() for ax in rate_figure([rec, rec], [0.02, 0.2], scale=0.5).axes]
+    ['(a) λ = 0.02', '(b) λ = 0.2']
     """
     if len(records) != len(lams):
         raise ValueError(f"rate_figure: {len(records)} records for {len(lams)} rates")
@@ -162,14 +224,29 @@ def bearing_figure(records: Mapping[float, OpeningRecord], label: str, *, scale:
         Coefficient value -> OpeningRecord (:func:`mechrepro.cracked_rotor.bearing_records`).
     label : str
         The coefficient's symbol for the legend (LaTeX allowed).
-    scale : float
+    scale : float, keyword-only
         Factor of ``p`` (the ``4a/l`` fitted on Fig. 6a) [-].
-    mark : float, optional
-        A time to mark with a dotted line [1/omega_n] (the paper's statements compare before and after it).
+    mark : float, optional, keyword-only
+        A time to mark with a dotted line [1/omega_n] (the paper's statements compare before and after it);
+        None: no mark.
 
     Returns
     -------
     matplotlib.figure.Figure
+        One panel: the largest p per revolution [-] against the time [1/omega_n], a line per value.
+
+    References
+    ----------
+    Figs. 7-8 of the paper; Eqs. (5)-(6).
+
+    Examples
+    --------
+    >>> import matplotlib; matplotlib.use("Agg")
+    >>> t = np.arange(5.0)
+    >>> rec = OpeningRecord(t, np.array([0.0, 0.4, 1.0, 0.4, 0.0]), t, t, 1.0, 1.0)
+    >>> fig = bearing_figure({0.2: rec, 0.4: rec}, "c", mark=3.0)
+    >>> [text.get_text() for text in fig.axes[0].get_legend().get_texts()]
+    ['c = 0.2', 'c = 0.4']
     """
     fig, ax = plt.subplots(figsize=(7.0, 3.2))
     for key, rec in records.items():
