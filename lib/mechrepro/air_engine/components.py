@@ -49,6 +49,11 @@ def ideal_work(p_supply, volume_supply, p_ambient=P_ATM):
     float or numpy.ndarray
         ``p_s V_s ln(p_s / p_a)`` [J].
 
+    Raises
+    ------
+    ValueError
+        If a pressure or the volume is not finite and positive.
+
     References
     ----------
     Eq. (1) of the paper.
@@ -78,6 +83,11 @@ def air_power(p_supply, volume_flow_ambient, p_ambient=P_ATM):
     -------
     float or numpy.ndarray
         ``p_a G_a ln(p_s / p_a)`` [W].
+
+    Raises
+    ------
+    ValueError
+        If a pressure or the volume flow is not finite and positive.
 
     References
     ----------
@@ -123,14 +133,20 @@ def kinetic_share(velocity, pressure, temperature=293.15, *, p_ambient=P_ATM, ga
     float or numpy.ndarray
         The share [-].
 
+    Raises
+    ------
+    ValueError
+        If the velocity is negative, the pressure is not above ``p_ambient``, the temperature or ``p_ambient``
+        is not positive, or ``relative_to`` is not one of the two options.
+
     References
     ----------
     Eqs. (2)-(3) and Fig. 2 of the paper; Cai et al. (2006).
 
     Examples
     --------
-    >>> round(kinetic_share(100.0, 3e5), 4), round(kinetic_share(100.0, 3e5, relative_to="expansion"), 4)
-    (0.0519, 0.0547)
+    >>> round(kinetic_share(50.0, 5e5), 4), round(kinetic_share(50.0, 5e5, relative_to="expansion"), 4)
+    (0.0092, 0.0093)
     """
     v = nonnegative("velocity", velocity)
     p, t, pa = positive("pressure", pressure), positive("temperature", temperature), positive("p_ambient", p_ambient)
@@ -157,6 +173,11 @@ def polytropic_loss(volume_ratio, exponent):
     -------
     float or numpy.ndarray
         ``1 - W_n / W_1`` [-] with ``W_n`` the integral of Eq. (4).
+
+    Raises
+    ------
+    ValueError
+        If the volume ratio does not exceed 1, or an exponent is below 1 or not finite.
 
     References
     ----------
@@ -198,14 +219,21 @@ def piston_displacement(crank_angle, crank_radius, rod_length):
     float or numpy.ndarray
         ``y = L + r - L cos(beta) - r cos(phi)`` with ``sin(beta) = r sin(phi) / L`` [m].
 
+    Raises
+    ------
+    ValueError
+        If the crank radius or rod length is not positive, or the rod is not longer than the crank radius.
+
     References
     ----------
     Eqs. (8)-(9) of the paper.
 
     Examples
     --------
-    >>> round(piston_displacement(math.pi, 0.044, 0.16), 12)  # bottom dead centre: the stroke
-    0.088
+    >>> round(piston_displacement(math.pi, 0.05, 0.2), 12)  # bottom dead centre: the stroke
+    0.1
+    >>> round(piston_displacement(math.pi / 2, 0.05, 0.2) * 1e3, 3)  # past mid-stroke at 90 deg (finite rod)
+    56.351
     """
     phi = np.asarray(crank_angle, dtype=float)
     r, rod = float(positive("crank_radius", crank_radius)), float(positive("rod_length", rod_length))
@@ -216,23 +244,67 @@ def piston_displacement(crank_angle, crank_radius, rod_length):
 
 
 def displacement_volume(bore, stroke):
-    """Swept volume ``pi D^2 S / 4`` [m^3] of a cylinder of ``bore`` and ``stroke`` [m].
+    """Swept volume ``pi D^2 S / 4`` of a cylinder.
+
+    Parameters
+    ----------
+    bore : float
+        Cylinder bore ``D`` [m].
+    stroke : float
+        Piston stroke ``S`` [m].
+
+    Returns
+    -------
+    float
+        The swept (displacement) volume [m^3].
+
+    Raises
+    ------
+    ValueError
+        If the bore or the stroke is not finite and positive.
+
+    References
+    ----------
+    The displacement of the paper's Tables 1 and 2 (Eq. (10) over a full stroke).
 
     Examples
     --------
-    >>> round(displacement_volume(0.085, 0.088) * 1e6, 1)  # Table 1: cm^3
-    499.4
+    >>> round(displacement_volume(0.1, 0.1) * 1e6, 1)  # cm^3
+    785.4
     """
     return float(math.pi * positive("bore", bore) ** 2 * positive("stroke", stroke) / 4)
 
 
 def clearance_volume(bore, stroke, compression_ratio):
-    """Clearance volume that gives a compression ratio ``(V_d + V_c) / V_c`` [m^3].
+    """Clearance volume that gives a compression ratio ``(V_d + V_c) / V_c``.
+
+    Parameters
+    ----------
+    bore : float
+        Cylinder bore [m].
+    stroke : float
+        Piston stroke [m].
+    compression_ratio : float
+        ``(V_d + V_c) / V_c`` [-], above 1.
+
+    Returns
+    -------
+    float
+        ``V_c = V_d / (compression_ratio - 1)`` [m^3].
+
+    Raises
+    ------
+    ValueError
+        If the bore or stroke is not positive, or the compression ratio does not exceed 1.
+
+    References
+    ----------
+    The compression ratio of the paper's Table 1.
 
     Examples
     --------
-    >>> round(clearance_volume(0.085, 0.088, 8.0) * 1e6, 2)
-    71.34
+    >>> round(clearance_volume(0.1, 0.1, 9.0) * 1e6, 2)  # one eighth of 785.4 cm^3
+    98.17
     """
     eps = float(positive("compression_ratio", compression_ratio))
     if not eps > 1:
@@ -257,15 +329,20 @@ def cylinder_volume(crank_angle, bore, stroke, rod_length, clearance):
     float or numpy.ndarray
         ``pi D^2 y / 4 + V_c`` [m^3].
 
+    Raises
+    ------
+    ValueError
+        If a length is not positive, the rod is not longer than half the stroke, or the clearance is negative.
+
     References
     ----------
     Eq. (10) of the paper.
 
     Examples
     --------
-    >>> vc = clearance_volume(0.085, 0.088, 8.0)
-    >>> round(cylinder_volume(math.pi, 0.085, 0.088, 0.16, vc) / vc, 6)
-    8.0
+    >>> vc = clearance_volume(0.1, 0.1, 9.0)
+    >>> round(cylinder_volume(math.pi, 0.1, 0.1, 0.2, vc) / vc, 6)  # at BDC: the compression ratio
+    9.0
     """
     y = piston_displacement(crank_angle, float(positive("stroke", stroke)) / 2, rod_length)
     vc = float(nonnegative("clearance", clearance))
@@ -275,12 +352,33 @@ def cylinder_volume(crank_angle, bore, stroke, rod_length, clearance):
 # -- cam, Eqs. (17)-(20) ---------------------------------------------------------------------------------------------
 
 def polydyne_exponents(n: int, ell: int) -> tuple[int, int, int, int]:
-    """Exponents ``p, q, r, s = 2n, 2n + l, 2n + 2l, 2n + 4l`` of Eq. (20) (``ell`` is the paper's l).
+    """Exponents ``p, q, r, s = 2n, 2n + l, 2n + 2l, 2n + 4l`` of the polydyne cam, Eq. (20).
+
+    Parameters
+    ----------
+    n : int
+        The paper's ``n``, a positive integer.
+    ell : int
+        The paper's ``l``, a positive integer.
+
+    Returns
+    -------
+    tuple of int
+        ``(p, q, r, s)``.
+
+    Raises
+    ------
+    ValueError
+        If ``n`` or ``ell`` is not a positive integer.
+
+    References
+    ----------
+    Eq. (20) of the paper.
 
     Examples
     --------
-    >>> polydyne_exponents(3, 6)
-    (6, 12, 18, 30)
+    >>> polydyne_exponents(2, 4)
+    (4, 8, 12, 20)
     """
     if not (isinstance(n, (int, np.integer)) and isinstance(ell, (int, np.integer)) and n >= 1 and ell >= 1):
         raise ValueError(f"n and l must be positive integers, got {n!r}, {ell!r}")
@@ -320,14 +418,19 @@ def polydyne_coefficients(h_max: float, n: int, ell: int, *, end: str = "jerk") 
     dict
         ``{0: C0, p: Cp, q: Cq, r: Cr, s: Cs}`` keyed by exponent.
 
+    Raises
+    ------
+    ValueError
+        If ``h_max`` is not positive, ``n`` or ``ell`` is not a positive integer, or ``end`` is unknown.
+
     References
     ----------
     Eqs. (17)-(20) of the paper.
 
     Examples
     --------
-    >>> c = polydyne_coefficients(1.0, 3, 6)
-    >>> [round(c[e], 3) for e in (0, 6, 12, 18, 30)]
+    >>> c = polydyne_coefficients(1.0, 2, 4)
+    >>> [round(c[e], 3) for e in (0, 4, 8, 12, 20)]
     [1.0, -3.75, 5.0, -2.5, 0.25]
     """
     h = float(positive("h_max", h_max))
@@ -357,11 +460,20 @@ def cam_lift(a, coefficients: dict[int, float], derivative: int = 0):
     float or numpy.ndarray
         The lift (unit of ``h_max``) or its derivative (that unit per unit ``a^k``).
 
+    Raises
+    ------
+    ValueError
+        If ``derivative`` is not a non-negative integer.
+
+    References
+    ----------
+    Eqs. (17)-(18) of the paper.
+
     Examples
     --------
-    >>> c = polydyne_coefficients(3.5, 3, 6)
-    >>> cam_lift(0.0, c), round(cam_lift(1.0, c), 9), cam_lift(1.5, c)  # nose, end of the event, base circle
-    (3.5, 0.0, 0.0)
+    >>> c = polydyne_coefficients(2.0, 2, 4)
+    >>> cam_lift(0.0, c), abs(round(cam_lift(1.0, c), 9)), cam_lift(1.5, c)  # nose, end of the event, base circle
+    (2.0, 0.0, 0.0)
     """
     a = np.asarray(a, dtype=float)
     if not (isinstance(derivative, (int, np.integer)) and derivative >= 0):
@@ -380,7 +492,27 @@ def cam_lift(a, coefficients: dict[int, float], derivative: int = 0):
 # -- flow, Eqs. (6)-(7) ----------------------------------------------------------------------------------------------
 
 def critical_pressure_ratio(kappa: float = KAPPA_AIR) -> float:
-    """Critical pressure ratio ``(2 / (kappa + 1)) ** (kappa / (kappa - 1))`` of Eq. (7) [-].
+    """Critical pressure ratio ``(2 / (kappa + 1)) ** (kappa / (kappa - 1))`` of Eq. (7).
+
+    Parameters
+    ----------
+    kappa : float
+        Ratio of specific heats [-], above 1.
+
+    Returns
+    -------
+    float
+        The downstream over upstream pressure ratio [-] at and below which the flow is choked (the paper's
+        0.528 for air).
+
+    Raises
+    ------
+    ValueError
+        If ``kappa`` does not exceed 1.
+
+    References
+    ----------
+    Eq. (7) of the paper.
 
     Examples
     --------
@@ -410,6 +542,11 @@ def flow_function(pressure_ratio, kappa: float = KAPPA_AIR, gas_constant: float 
     float or numpy.ndarray
         phi [sqrt(kg K / J), i.e. s sqrt(K) / m]: constant (choked) at
         or below the critical ratio, subsonic above it, zero at 1.
+
+    Raises
+    ------
+    ValueError
+        If a pressure ratio lies outside [0, 1] or is not finite, or the gas constant is not positive.
 
     References
     ----------
@@ -448,6 +585,11 @@ def mass_flow(area, p_up, theta_up, p_down, *, kappa: float = KAPPA_AIR, gas_con
     float or numpy.ndarray
         ``A p_u phi(p_d / p_u) / sqrt(theta_u)`` [kg/s]; negative when
         ``p_down > p_up`` (reverse flow, the roles of the sides swapped).
+
+    Raises
+    ------
+    ValueError
+        If the area is negative, or a pressure or the temperature is not positive.
 
     References
     ----------
@@ -489,14 +631,22 @@ def valve_area(lift, valve_diameter, passage_diameter, *, n_valves: int = 1, dis
     float or numpy.ndarray
         Effective area [m^2].
 
+    Raises
+    ------
+    ValueError
+        If the lift is negative, a diameter or the discharge coefficient is not positive, or ``n_valves`` is
+        not a positive integer.
+
     References
     ----------
-    Heywood (1988), Sec. 6.3.
+    Heywood (1988), Sec. 6.3; the effective areas of the paper's Fig. 8.
 
     Examples
     --------
-    >>> round(valve_area(10e-3, 0.016, 0.012, n_valves=2) * 1e6, 1)  # passage-limited: 2 x pi 12^2 / 4 mm^2
-    226.2
+    >>> round(valve_area(10e-3, 0.02, 0.01, n_valves=3) * 1e6, 1)  # passage-limited: 3 x pi 10^2 / 4 mm^2
+    235.6
+    >>> round(valve_area(0.5e-3, 0.02, 0.01) * 1e6, 2)  # low lift: the curtain pi 20 x 0.5 mm^2
+    31.42
     """
     h = nonnegative("lift", lift)
     dv, dp = float(positive("valve_diameter", valve_diameter)), float(positive("passage_diameter", passage_diameter))
@@ -530,6 +680,11 @@ def series_area(a1, a2, rule: str = "quadrature"):
     -------
     float or numpy.ndarray
         The combined area [m^2], never larger than the smaller one.
+
+    Raises
+    ------
+    ValueError
+        If an area is negative or not finite, or ``rule`` is unknown.
 
     Examples
     --------

@@ -53,12 +53,29 @@ def _scalar(name, value, check):
 
 
 def mean_piston_speed(stroke, speed_rpm):
-    """Mean piston speed ``2 S n / 60`` [m/s] of a ``stroke`` [m] at ``speed_rpm`` [rpm].
+    """Mean piston speed ``2 S n / 60`` of a crank-slider.
+
+    Parameters
+    ----------
+    stroke : float
+        Piston stroke ``S`` [m].
+    speed_rpm : float
+        Crank speed ``n`` [rpm], non-negative.
+
+    Returns
+    -------
+    float
+        The mean piston speed [m/s].
+
+    Raises
+    ------
+    ValueError
+        If the stroke is not positive or the speed is negative (or either is not finite).
 
     Examples
     --------
-    >>> round(mean_piston_speed(0.088, 600), 3)
-    1.76
+    >>> round(mean_piston_speed(0.1, 900), 3)
+    3.0
     """
     return 2 * _scalar("stroke", stroke, positive) * _scalar("speed_rpm", speed_rpm, nonnegative) / 60
 
@@ -72,7 +89,7 @@ class Friction:
     ``c_m`` the mean piston speed [m/s]; the friction torque is
     ``fmep V_d / (2 pi)`` (one working stroke per revolution).
 
-    Attributes
+    Parameters
     ----------
     constant : float
         Speed- and load-independent part [Pa].
@@ -81,15 +98,21 @@ class Friction:
     per_piston_speed : float
         Increase per m/s of mean piston speed [Pa s/m] (hydrodynamic friction).
 
+    Raises
+    ------
+    ValueError
+        If a coefficient is negative or not finite.
+
     References
     ----------
     Chen, S. K., Flynn, P. F. (1965), "Development of a single cylinder
     compression ignition research engine", SAE 650733; Heywood (1988), Sec. 13.6.
+    The paper's friction torque ``T_f`` of Eq. (16) (not printed; its ref. [20]).
 
     Examples
     --------
-    >>> f = Friction.from_shares(200e3, pressure_share=0.25, speed_share=0.25, peak_pressure=2e6, piston_speed=1.76)
-    >>> round(f.fmep(2e6, 1.76)), round(f.fmep(1e6, 1.76))
+    >>> f = Friction.from_shares(200e3, pressure_share=0.25, speed_share=0.25, peak_pressure=1e6, piston_speed=2.0)
+    >>> round(f.fmep(1e6, 2.0)), round(f.fmep(5e5, 2.0))  # at the reference point; half the peak pressure
     (200000, 175000)
     """
 
@@ -102,15 +125,68 @@ class Friction:
             _scalar(name, getattr(self, name), nonnegative)
 
     def fmep(self, peak_pressure, piston_speed) -> float:
-        """The friction mean effective pressure [Pa] at a peak gauge pressure [Pa] and mean piston speed [m/s]."""
+        """The friction mean effective pressure at an operating point.
+
+        Parameters
+        ----------
+        peak_pressure : float
+            Peak cylinder pressure above ambient (gauge) [Pa], non-negative.
+        piston_speed : float
+            Mean piston speed [m/s], non-negative.
+
+        Returns
+        -------
+        float
+            The friction mean effective pressure [Pa].
+
+        Raises
+        ------
+        ValueError
+            If either argument is negative or not finite.
+
+        Examples
+        --------
+        >>> Friction(constant=1e5, per_peak_pressure=0.01, per_piston_speed=1e4).fmep(2e6, 3.0)
+        150000.0
+        """
         return float(self.constant + self.per_peak_pressure * _scalar("peak_pressure", peak_pressure, nonnegative)
                      + self.per_piston_speed * _scalar("piston_speed", piston_speed, nonnegative))
 
     @classmethod
     def from_shares(cls, fmep: float, *, pressure_share: float = 0.0, speed_share: float = 0.0,
                     peak_pressure: float = 1.0, piston_speed: float = 1.0) -> Friction:
-        """The friction whose ``fmep`` [Pa] at a reference point (peak gauge pressure [Pa], mean
-        piston speed [m/s]) splits into the given shares of a pressure and a speed term [-]."""
+        """The friction of a given mean effective pressure at a reference point, split into shares.
+
+        Parameters
+        ----------
+        fmep : float
+            Friction mean effective pressure at the reference point [Pa], non-negative.
+        pressure_share : float
+            Share of the peak-pressure term in ``fmep`` at the reference point [-].
+        speed_share : float
+            Share of the piston-speed term in ``fmep`` at the reference point [-]; the two shares add up to at
+            most 1 (the rest is the constant term).
+        peak_pressure : float
+            Peak gauge pressure of the reference point [Pa], positive.
+        piston_speed : float
+            Mean piston speed of the reference point [m/s], positive.
+
+        Returns
+        -------
+        Friction
+            The friction whose :meth:`fmep` at the reference point is ``fmep``.
+
+        Raises
+        ------
+        ValueError
+            If ``fmep`` or a share is negative, the shares add up to more than 1, or the reference point is not
+            positive.
+
+        Examples
+        --------
+        >>> Friction.from_shares(1e5, pressure_share=0.5, peak_pressure=1e6)
+        Friction(constant=50000.0, per_peak_pressure=0.05, per_piston_speed=0.0)
+        """
         f = float(nonnegative("fmep", fmep))
         sp, sv = float(nonnegative("pressure_share", pressure_share)), float(nonnegative("speed_share", speed_share))
         if sp + sv > 1:
@@ -127,8 +203,12 @@ class Engine:
     with the crank, as in the paper's Fig. 4), each a polydyne lift
     (Eqs. 17-20) between its opening and closing crank angles. Copies with
     other values: ``dataclasses.replace(engine, intake_close_deg=105.0)``.
+    The defaults are the paper's Table 1 bore and stroke with Table 3's
+    initial values and our central unprinted constants, without regulator or
+    friction (:func:`~mechrepro.air_engine.paper.paper_engines` builds the
+    engines of the paper's figures).
 
-    Attributes
+    Parameters
     ----------
     bore, stroke : float
         Cylinder bore ``D`` and stroke [m].
@@ -165,12 +245,23 @@ class Engine:
     gas_constant, kappa : float
         Gas constant [J/(kg K)] and ratio of specific heats [-].
 
+    Raises
+    ------
+    ValueError
+        If a length, diameter, discharge coefficient or the gas constant is not positive, a lift, the extra
+        clearance or the heat-transfer coefficient is negative, a valve count is not a positive integer, the
+        rod is not longer than the crank radius, the valve timing is out of order, ``cam_end`` or
+        ``regulator_rule`` is unknown, ``friction`` is not a :class:`Friction`, or ``kappa`` does not exceed 1.
+
+    References
+    ----------
+    The paper's Tables 1-3 (geometry and valve train), Eqs. (8)-(10) (volume), (17)-(20) (cams), (13) (``h_e``).
+
     Examples
     --------
-    >>> from dataclasses import replace
-    >>> e = Engine()
-    >>> round(e.displacement * 1e3, 3), round(replace(e, clearance_height=0.088 / 7).compression_ratio, 6)
-    (0.499, 8.0)
+    >>> e = Engine(bore=0.1, stroke=0.1, rod_length=0.2, clearance_height=0.1 / 8)
+    >>> round(e.displacement * 1e3, 4), round(e.compression_ratio, 6)  # litres; a flat head
+    (0.7854, 9.0)
     """
 
     bore: float = 0.085
@@ -257,13 +348,30 @@ def _event_lift(phi_deg, open_deg, close_deg, lift, cam, end):
 
 
 def valve_lifts(engine: Engine, phi_deg) -> tuple[np.ndarray, np.ndarray]:
-    """Intake and exhaust valve lifts [m] over crank angle [deg after TDC] (Eqs. 17-20).
+    """Intake and exhaust valve lifts over crank angle, the polydyne cams of Eqs. (17)-(20).
+
+    Parameters
+    ----------
+    engine : Engine
+        The engine (its lifts, timing and cam exponents).
+    phi_deg : float or array_like
+        Crank angles [deg after TDC].
+
+    Returns
+    -------
+    tuple of numpy.ndarray
+        ``(intake, exhaust)`` lifts [m] at ``phi_deg`` (at least 1-d); zero outside each event.
+
+    References
+    ----------
+    Eqs. (17)-(20) of the paper.
 
     Examples
     --------
-    >>> h_in, h_ex = valve_lifts(Engine(), [45.0, 270.0])
-    >>> round(float(h_in[0]) * 1e3, 2), round(float(h_ex[1]) * 1e3, 2)  # the noses: IVL and EVL
-    (3.2, 5.72)
+    >>> from dataclasses import replace
+    >>> h_in, h_ex = valve_lifts(replace(Engine(), intake_lift=3e-3, exhaust_lift=5e-3), [45.0, 270.0])
+    >>> round(float(h_in[0]) * 1e3, 2), round(float(h_ex[1]) * 1e3, 2)  # mid-event: the cam noses [mm]
+    (3.0, 5.0)
     """
     e = engine
     h_in = _event_lift(phi_deg, e.intake_open_deg, e.intake_close_deg, e.intake_lift, e.intake_cam, e.cam_end)
@@ -277,11 +385,29 @@ def valve_areas(engine: Engine, phi_deg) -> tuple[np.ndarray, np.ndarray]:
     The intake area includes the supply regulator in series (when the
     engine has one), combined by the engine's ``regulator_rule``.
 
+    Parameters
+    ----------
+    engine : Engine
+        The engine.
+    phi_deg : float or array_like
+        Crank angles [deg after TDC].
+
+    Returns
+    -------
+    tuple of numpy.ndarray
+        ``(intake, exhaust)`` effective areas [m^2] at ``phi_deg`` (at least 1-d).
+
+    References
+    ----------
+    The paper's Fig. 8; the areas enter Eq. (6).
+
     Examples
     --------
-    >>> a_in, a_ex = valve_areas(Engine(), [45.0, 135.0])
-    >>> round(float(a_in[0]) * 1e6, 1), float(a_in[1])  # 2 valves at full lift, passage-limited, Cd 0.8; shut
-    (181.0, 0.0)
+    >>> from dataclasses import replace
+    >>> e = replace(Engine(), intake_passage_diameter=0.01, intake_discharge_coefficient=0.7)
+    >>> a_in, a_ex = valve_areas(e, [45.0, 135.0])
+    >>> round(float(a_in[0]) * 1e6, 1), float(a_in[1])  # 2 valves, passage-limited: 2 x 0.7 x pi 10^2 / 4; shut
+    (110.0, 0.0)
     """
     e = engine
     h_in, h_ex = valve_lifts(e, phi_deg)
@@ -307,9 +433,9 @@ _SCALARS = {  # CycleResult field -> label of summary()
 
 @dataclass(frozen=True)
 class CycleResult:
-    """The periodic steady state of one operating point (SI units).
+    """The periodic steady state of one operating point (SI units), as :func:`simulate` returns it.
 
-    Attributes
+    Parameters
     ----------
     t : numpy.ndarray
         Time from TDC over one revolution [s].
@@ -368,14 +494,27 @@ class CycleResult:
         return self.indicated_work / (2 * math.pi)
 
     def to_frame(self):
-        """The traces over one revolution as a pandas DataFrame indexed by ``t`` [s], one column per signal."""
+        """The traces over one revolution as a table.
+
+        Returns
+        -------
+        pandas.DataFrame
+            Indexed by ``t`` [s]: ``phi_deg`` [deg], ``pressure`` [Pa absolute], ``temperature`` [K], ``volume``
+            [m^3] and ``mass`` [kg].
+        """
         import pandas as pd
 
         return pd.DataFrame({"phi_deg": self.phi_deg, "pressure": self.pressure, "temperature": self.temperature,
                              "volume": self.volume, "mass": self.mass}, index=pd.Index(self.t, name="t"))
 
     def summary(self):
-        """The scalar results as a pandas Series (labels with units)."""
+        """The scalar results as a labelled series.
+
+        Returns
+        -------
+        pandas.Series
+            One entry per scalar field, labelled with its unit (e.g. ``"output power [W]"``).
+        """
         import pandas as pd
 
         return pd.Series({label: getattr(self, name) for name, label in _SCALARS.items()}, name="cycle")
@@ -540,7 +679,7 @@ def simulate(engine: Engine, speed_rpm: float, p_supply: float, *, theta_supply:
 
     Examples
     --------
-    >>> r = simulate(Engine(), 600, 2.1e6)
+    >>> r = simulate(Engine(), 800, 1.6e6)
     >>> r.mass_in > 0 and abs(r.mass_in - r.mass_out) < 1e-5 * r.mass_in  # periodic: what enters leaves
     True
     >>> list(r.to_frame().columns)

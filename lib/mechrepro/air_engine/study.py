@@ -38,7 +38,7 @@ __all__ = ["Calibration", "CalibrationError", "Conditions", "calibrate_peak", "d
 class Conditions:
     """What every run of a study shares.
 
-    Attributes
+    Parameters
     ----------
     temperature : float
         Supply, ambient and wall temperature [K] (the paper's ``theta_a``).
@@ -47,9 +47,15 @@ class Conditions:
     steps_per_rev : int
         RK4 steps per revolution of :func:`simulate`.
 
+    Raises
+    ------
+    ValueError
+        If the temperature or the ambient pressure is not positive, or ``steps_per_rev`` is not an integer of
+        at least 36.
+
     Examples
     --------
-    >>> Conditions().simulate(Engine(), 600, 2.1e6).power > 0
+    >>> Conditions().simulate(Engine(), 800, 1.6e6).power > 0
     True
     """
 
@@ -65,16 +71,77 @@ class Conditions:
 
     def simulate(self, engine: Engine, speed_rpm: float, p_supply: float, *,
                  start: CycleResult | None = None) -> CycleResult:
-        """:func:`simulate` at these conditions (``p_supply`` absolute [Pa], ``speed_rpm`` [rpm]), starting from
-        the TDC state of ``start`` (a neighbouring result) when given."""
+        """:func:`simulate` at these conditions, optionally starting from a neighbouring result.
+
+        Parameters
+        ----------
+        engine : Engine
+            The engine.
+        speed_rpm : float
+            Crank speed [rpm].
+        p_supply : float
+            Absolute supply pressure [Pa].
+        start : CycleResult, optional
+            A result whose TDC state (cylinder air mass and temperature) starts the run-in (fewer revolutions
+            to the periodic state for a neighbouring operating point).
+
+        Returns
+        -------
+        CycleResult
+            The periodic state, with supply, ambient and wall at :attr:`temperature`.
+
+        Raises
+        ------
+        ValueError
+            As :func:`simulate`, for an invalid operating point.
+        RuntimeError
+            As :func:`simulate`, if the cycle diverges or does not become periodic.
+
+        References
+        ----------
+        Eqs. (6)-(16) of the paper.
+
+        Examples
+        --------
+        >>> cond = Conditions(temperature=300.0)
+        >>> first = cond.simulate(Engine(), 800, 1.6e6)
+        >>> round(cond.simulate(Engine(), 800, 1.6e6, start=first).power / first.power, 4)  # same periodic state
+        1.0
+        """
         t = self.temperature
         begin = None if start is None else (float(start.mass[0]), float(start.temperature[0]))
         return simulate(engine, speed_rpm, p_supply, theta_supply=t, theta_ambient=t, p_ambient=self.p_ambient,
                         steps_per_rev=int(self.steps_per_rev), start=begin)
 
     def chain(self, cases) -> list[CycleResult]:
-        """Simulate ``(engine, speed_rpm, p_supply)`` cases in order, each starting from the previous one's
-        periodic state (neighbouring points of a study converge in fewer revolutions)."""
+        """Simulate operating points in order, each starting from the previous one's periodic state.
+
+        Neighbouring points of a study converge in fewer revolutions that way.
+
+        Parameters
+        ----------
+        cases : iterable of tuple
+            ``(engine, speed_rpm, p_supply)``: an :class:`Engine`, the crank speed [rpm] and the absolute
+            supply pressure [Pa].
+
+        Returns
+        -------
+        list of CycleResult
+            One result per case, in order.
+
+        Raises
+        ------
+        ValueError
+            As :func:`simulate`, for an invalid case.
+        RuntimeError
+            As :func:`simulate`, if a cycle diverges or does not become periodic.
+
+        Examples
+        --------
+        >>> runs = Conditions().chain([(Engine(), 400, 1.6e6), (Engine(), 700, 1.6e6)])
+        >>> [r.speed_rpm for r in runs]
+        [400.0, 700.0]
+        """
         out: list[CycleResult] = []
         for engine, speed, p in cases:
             out.append(self.simulate(engine, speed, p, start=out[-1] if out else None))
@@ -108,10 +175,15 @@ def speed_curve(engine: Engine, speeds_rpm: Sequence[float], p_supply: float, *,
         Indexed by ``speed [rpm]``: power [kW], torque [N m], efficiency [%], air per revolution [g],
         indicated torque [N m], peak pressure [MPa], mean temperature [K].
 
+    Raises
+    ------
+    ValueError
+        If no speed is given, or an operating point is invalid (as :func:`simulate`).
+
     Examples
     --------
-    >>> curve = speed_curve(Engine(), [300, 600], 2.1e6)
-    >>> bool(curve.loc[300, "air per revolution [g]"] > curve.loc[600, "air per revolution [g]"])
+    >>> curve = speed_curve(Engine(), [300, 800], 1.6e6)
+    >>> bool(curve.loc[300, "air per revolution [g]"] > curve.loc[800, "air per revolution [g]"])  # less time to fill
     True
     """
     speeds = [float(n) for n in speeds_rpm]
@@ -145,9 +217,14 @@ def pressure_curve(engine: Engine, speed_rpm: float, pressures: Sequence[float],
         Indexed by ``supply [Pa]``: the columns of :func:`speed_curve` plus
         ``pressure at exhaust opening [MPa]``.
 
+    Raises
+    ------
+    ValueError
+        If no pressure is given, or an operating point is invalid (as :func:`simulate`).
+
     Examples
     --------
-    >>> curve = pressure_curve(Engine(), 600, [1.1e6, 2.1e6])
+    >>> curve = pressure_curve(Engine(), 800, [1.1e6, 1.6e6])
     >>> bool(curve["power [kW]"].is_monotonic_increasing)
     True
     """
@@ -181,9 +258,15 @@ def one_factor_study(engine: Engine, field_name: str, values: Sequence[float], s
     pandas.DataFrame
         Indexed by ``value``: the columns of :func:`speed_curve`.
 
+    Raises
+    ------
+    ValueError
+        If ``field_name`` is not a field of :class:`Engine`, no value is given, or a value makes an invalid
+        engine.
+
     Examples
     --------
-    >>> study = one_factor_study(Engine(), "exhaust_passage_diameter", [0.010, 0.014], 600, 3.1e6)
+    >>> study = one_factor_study(Engine(), "exhaust_passage_diameter", [0.010, 0.014], 800, 2.5e6)
     >>> bool(study["power [kW]"].iloc[1] > study["power [kW]"].iloc[0])
     True
     """
@@ -219,10 +302,15 @@ def design_runs(engine: Engine, design: pd.DataFrame, fields: Mapping[str, tuple
     pandas.DataFrame
         Indexed like ``design``: the columns of :func:`speed_curve`.
 
+    Raises
+    ------
+    ValueError
+        If a factor of ``design`` has no entry in ``fields``, or a run makes an invalid engine.
+
     Examples
     --------
     >>> runs = design_runs(Engine(), pd.DataFrame({"EPD": [10.0, 12.0]}), {"EPD": ("exhaust_passage_diameter", 1e-3)},
-    ...                    600, 3.1e6)
+    ...                    800, 2.5e6)
     >>> runs.shape
     (2, 7)
     """
@@ -243,7 +331,7 @@ class CalibrationError(RuntimeError):
 class Calibration:
     """The outcome of :func:`calibrate_peak`.
 
-    Attributes
+    Parameters
     ----------
     engine : Engine
         The engine with the fitted regulator and friction.
@@ -259,6 +347,12 @@ class Calibration:
     pressure_share, speed_share : float
         The shares of the friction's pressure and speed terms at the target point [-] (the speed share may be
         lower than asked, see ``limit_speed_share``).
+
+    Examples
+    --------
+    >>> cal = calibrate_peak(Engine(), 1.6e6, 2000.0, 500.0)
+    >>> round(float(cal.summary()["power at the target [kW]"]), 3)
+    2.0
     """
 
     engine: Engine
@@ -271,7 +365,14 @@ class Calibration:
     speed_share: float
 
     def summary(self) -> pd.Series:
-        """The fitted constants as a pandas Series (labels with units)."""
+        """The fitted constants as a labelled series.
+
+        Returns
+        -------
+        pandas.Series
+            Regulator effective diameter [mm], friction mean effective pressure [kPa] and torque [N m], power
+            at the target [kW] and the slope there [W/rpm].
+        """
         return pd.Series({"regulator effective diameter [mm]": 1e3 * self.regulator_diameter,
                           "friction mean effective pressure [kPa]": self.fmep / 1e3,
                           "friction torque [N m]": self.fmep * self.engine.displacement / (2 * math.pi),
@@ -331,14 +432,22 @@ def calibrate_peak(engine: Engine, p_supply: float, target_power: float, target_
 
     Raises
     ------
+    ValueError
+        If the target power, target speed or speed step is not positive, or the step is not smaller than the
+        target speed.
     CalibrationError
         If no diameter in the scan gives the target power with non-negative friction.
 
+    References
+    ----------
+    The paper's Sec. 3.6 (Fig. 5: the highest power and its speed) and Sec. 4 (the regulator that limits the
+    intake).
+
     Examples
     --------
-    >>> cal = calibrate_peak(Engine(), 2.1e6, 3000.0, 500.0)
+    >>> cal = calibrate_peak(Engine(), 1.6e6, 2000.0, 500.0)
     >>> round(cal.power), abs(cal.slope) < 1e-6, 0.005 < cal.regulator_diameter < 0.02
-    (3000, True, True)
+    (2000, True, True)
     """
     p_target, n0 = float(positive("target_power", target_power)), float(positive("target_speed", target_speed))
     dn = float(positive("speed_step", speed_step))
