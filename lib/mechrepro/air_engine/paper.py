@@ -48,6 +48,7 @@ from .study import (
 __all__ = [
     "DESIGN_FIELDS", "Assumptions", "PaperEngines", "PaperTables", "Readings", "Reconstruction", "claim_outputs",
     "fig9_predictions", "friction_consequence", "intake_mach", "paper_engines", "reading_values", "reconstruct",
+    "two_valve_engine",
 ]
 
 MM = 1e-3
@@ -76,7 +77,7 @@ def _require(where: str, mapping: Mapping, keys) -> None:
 class PaperTables:
     """The paper's printed inputs, as transcribed (table units: mm, deg, MPa, rpm).
 
-    Attributes
+    Parameters
     ----------
     table1, table2 : dict
         Tables 1 and 2, quantity -> value.
@@ -94,6 +95,24 @@ class PaperTables:
         The Fig. 5 statement used as calibration target: (power [kW], speed [rpm]).
     table7 : dict, optional
         The paper's optimal combination (Table 7), parameter -> value, to run the model at it.
+
+    Raises
+    ------
+    ValueError
+        If a table lacks one of the entries the model needs (the message names them), or ``fig5_peak`` is not
+        two positive numbers.
+
+    References
+    ----------
+    The paper's Tables 1-4 and 7, Sec. 4 (cams) and Secs. 3.6-4 (operating points).
+
+    Examples
+    --------
+    >>> PaperTables(table1={}, table2={}, table3={}, table4={}, cams={}, operating={}, fig10_ranges={},
+    ...             fig5_peak=(1.0, 1.0))  # doctest: +ELLIPSIS
+    Traceback (most recent call last):
+    ...
+    ValueError: Table 1: missing 'bore', 'stroke', ..., 'number of exhaust valves'
     """
 
     table1: dict
@@ -169,7 +188,7 @@ class Assumptions:
 
     :func:`unprinted_inputs` gives each its plausible range and the reason.
 
-    Attributes
+    Parameters
     ----------
     rod_ratio : float
         Crank radius over connecting-rod length ``r / L`` [-].
@@ -199,10 +218,17 @@ class Assumptions:
         four-valve engine's [-]: the paper does not print the two-valve head (it cites [16]); 1 is the same
         valves, one of each kind (half the flow area).
 
+    Raises
+    ------
+    ValueError
+        If ``rod_ratio`` is not in (0, 1), a discharge coefficient or the temperature is not positive, the
+        heat-transfer coefficient or a friction share is negative, the shares add up to more than 1, or a
+        reading is not one of its options.
+
     Examples
     --------
-    >>> Assumptions().rod_length(0.088)  # 44 mm crank radius over 0.275
-    0.16
+    >>> Assumptions(rod_ratio=0.25).rod_length(0.1)  # 50 mm crank radius over 0.25
+    0.2
     """
 
     rod_ratio: float = 0.275
@@ -235,11 +261,48 @@ class Assumptions:
                 raise ValueError(f"{name} must be one of {sorted(options)}, got {getattr(self, name)!r}")
 
     def rod_length(self, stroke: float) -> float:
-        """Connecting-rod length [m] for a ``stroke`` [m]."""
+        """Connecting-rod length for a stroke, from :attr:`rod_ratio`.
+
+        Parameters
+        ----------
+        stroke : float
+            Piston stroke [m].
+
+        Returns
+        -------
+        float
+            ``stroke / 2 / rod_ratio`` [m] (rounded to 1e-12 m).
+
+        Raises
+        ------
+        ValueError
+            If the stroke is not finite and positive.
+
+        Examples
+        --------
+        >>> Assumptions(rod_ratio=0.3).rod_length(0.12)
+        0.2
+        """
         return round(float(positive("stroke", stroke)) / 2 / self.rod_ratio, 12)
 
     def absolute(self, mpa: float) -> float:
-        """A supply pressure of the paper [MPa] as an absolute pressure [Pa], by ``pressure_reading``."""
+        """A supply pressure of the paper as an absolute pressure, by :attr:`pressure_reading`.
+
+        Parameters
+        ----------
+        mpa : float
+            A supply pressure as the paper prints it [MPa].
+
+        Returns
+        -------
+        float
+            The absolute pressure [Pa]: plus the standard atmosphere when read as gauge.
+
+        Examples
+        --------
+        >>> Assumptions().absolute(1.0), Assumptions(pressure_reading="absolute").absolute(1.0)
+        (1101325.0, 1000000.0)
+        """
         return float(mpa) * 1e6 + (P_ATM if self.pressure_reading == "gauge" else 0.0)
 
 
@@ -247,7 +310,7 @@ class Assumptions:
 class Readings:
     """How each statement of the paper is turned into a number (our central readings and thresholds).
 
-    Attributes
+    Parameters
     ----------
     fig5_low_rpm, fig5_high_rpm : float
         The speed span of Fig. 5 (its axis is not printed) [rpm].
@@ -269,6 +332,12 @@ class Readings:
         level of largest mean grade.
     table6_at : {"our optimum", "table 7"}
         Where Table 6's performance is read: at our optimum, or the model at Table 7's combination.
+
+    Raises
+    ------
+    ValueError
+        If the Fig. 5 span is not ``0 < low < high``, a threshold is not positive, ``fig10_halfspan`` is not in
+        (0, 1), ``zeta`` is not in (0, 1], or a reading is not one of its options.
 
     Examples
     --------
@@ -307,7 +376,7 @@ class Readings:
 class PaperEngines:
     """The engines of the paper's figures (before calibration: no regulator, no friction).
 
-    Attributes
+    Parameters
     ----------
     fig5 : Engine
         Table 1 with Table 2's timing and lifts (Figs. 5-6).
@@ -315,6 +384,12 @@ class PaperEngines:
         The prototype, Table 2 (Fig. 9).
     fig10 : Engine
         Table 3's initial values with Table 2's timing (Fig. 10, Tables 5-7).
+
+    Examples
+    --------
+    >>> engines = PaperEngines(Engine(), Engine(), Engine(n_intake=1))
+    >>> engines.fig10.n_intake
+    1
     """
 
     fig5: Engine
@@ -322,7 +397,27 @@ class PaperEngines:
     fig10: Engine
 
     def with_calibration(self, calibration: Calibration) -> PaperEngines:
-        """The three engines with the calibrated regulator and friction."""
+        """The three engines with the calibrated regulator and friction.
+
+        Parameters
+        ----------
+        calibration : Calibration
+            From :func:`~mechrepro.air_engine.study.calibrate_peak` (its regulator diameter and friction are
+            taken).
+
+        Returns
+        -------
+        PaperEngines
+            Copies of the three engines with that regulator and friction.
+
+        Examples
+        --------
+        >>> from mechrepro.air_engine.study import calibrate_peak
+        >>> cal = calibrate_peak(Engine(), 1.6e6, 2000.0, 500.0)
+        >>> calibrated = PaperEngines(Engine(), Engine(), Engine()).with_calibration(cal)
+        >>> calibrated.fig9.regulator_diameter == cal.regulator_diameter, calibrated.fig10.friction == cal.friction
+        (True, True)
+        """
         cal = {"regulator_diameter": calibration.regulator_diameter, "friction": calibration.friction}
         return PaperEngines(*(replace(e, **cal) for e in (self.fig5, self.fig9, self.fig10)))
 
@@ -401,7 +496,7 @@ def _parabolic_peak(x: np.ndarray, y: np.ndarray) -> float:
 class Reconstruction:
     """The paper's model results rebuilt under one set of assumptions and readings.
 
-    Attributes
+    Parameters
     ----------
     assumptions, readings : Assumptions, Readings
         What this reconstruction assumed.
@@ -432,9 +527,24 @@ class Reconstruction:
         Crank-angle mean Mach number of the intake flow while the intake valves are open (isentropic, from the
         supply-to-cylinder pressure ratio, sonic when choked), ``"four-valve"`` and ``"two-valve"``, at the
         Fig. 5 supply and peak speed (Sec. 3.6).
+    operating : dict
+        The operating points of the figures (:attr:`PaperTables.operating`: supplies [MPa], speeds [rpm]).
     fig9 : pandas.DataFrame
         The prototype (Table 2) with four and with two valves at the Fig. 9 speed and both Fig. 9 supplies
         (index: supply [MPa] as printed; output torques of both engines [N m]).
+
+    References
+    ----------
+    The paper's Figs. 5, 6, 9 and 10 and Tables 5-7.
+
+    Examples
+    --------
+    >>> root = Path(__file__).resolve().parents[3]  # the book's root (an editable install)
+    >>> rec = reconstruct(PaperTables.read(root / "data" / "06-four-valve-air-engine", fig5_peak=(3.0, 500.0)))
+    >>> bool(rec.power_gap() > 0), bool((rec.power_ratio() > 1).all())  # four valves give more power
+    (True, True)
+    >>> rec.table6_run() is rec.at[rec.readings.optimum]
+    True
     """
 
     assumptions: Assumptions
@@ -458,13 +568,37 @@ class Reconstruction:
 
     # -- Fig. 5 -------------------------------------------------------------------------------------------------------
     def fig5_span(self) -> pd.DataFrame:
-        """The Fig. 5 curves restricted to the span of the readings."""
+        """The Fig. 5 curves restricted to the speed span of the readings.
+
+        Returns
+        -------
+        pandas.DataFrame
+            The rows of :attr:`fig5` from ``readings.fig5_low_rpm`` to ``readings.fig5_high_rpm`` [rpm].
+        """
         r = self.readings
         idx = self.fig5.index
         return self.fig5.loc[(idx >= r.fig5_low_rpm - 1e-9) & (idx <= r.fig5_high_rpm + 1e-9)]
 
     def power_gap(self, reading: str | None = None) -> float:
-        """Four- minus two-valve power [kW]: mean over the span, or at the peak speed (``reading``)."""
+        """Four- minus two-valve power of Fig. 5: mean over the span, or at the four-valve peak speed.
+
+        Parameters
+        ----------
+        reading : {"mean", "peak"}, optional
+            The reading of "higher by approximately"; default ``readings.gap``.
+
+        Returns
+        -------
+        float
+            The power gap [kW].
+
+        Examples
+        --------
+        >>> root = Path(__file__).resolve().parents[3]  # the book's root (an editable install)
+        >>> rec = reconstruct(PaperTables.read(root / "data" / "06-four-valve-air-engine", fig5_peak=(3.0, 500.0)))
+        >>> rec.power_gap("mean") == rec.power_gap() and bool(rec.power_gap("peak") > 0)
+        True
+        """
         span = self.fig5_span()
         gap = span["four-valve", "power [kW]"] - span["two-valve", "power [kW]"]
         if (reading or self.readings.gap) == "mean":
@@ -475,18 +609,56 @@ class Reconstruction:
                                                                                                   "power [kW]")])
 
     def power_ratio(self) -> pd.Series:
-        """Four- over two-valve power over the span, where the two-valve engine gives power."""
+        """Four- over two-valve power of Fig. 5 over the span, where the two-valve engine gives power.
+
+        Returns
+        -------
+        pandas.Series
+            The ratio [-], indexed by speed [rpm].
+        """
         span = self.fig5_span()
         two = span["two-valve", "power [kW]"]
         return (span["four-valve", "power [kW]"] / two.where(two > 0)).dropna()
 
     # -- Tables 6-7 ---------------------------------------------------------------------------------------------------
     def optimum(self, reading: str | None = None) -> dict:
-        """Our optimal combination (Table 7) by the ``optimum`` reading."""
+        """Our optimal combination (the counterpart of Table 7) by an ``optimum`` reading.
+
+        Parameters
+        ----------
+        reading : {"best run", "grey"}, optional
+            The run of largest grey relational grade, or each factor's level of largest mean grade; default
+            ``readings.optimum``.
+
+        Returns
+        -------
+        dict
+            Factor (IVL, EVL, IVC, EVC, EPD) -> level (Table 4's units: mm, deg).
+        """
         return self.optima[reading or self.readings.optimum]
 
     def run_of(self, combination: Mapping) -> int | None:
-        """The run of the L25 design with this combination of levels (None if it is not a run)."""
+        """The run of the L25 design with this combination of levels.
+
+        Parameters
+        ----------
+        combination : mapping
+            Factor -> level, for every factor of :attr:`design`.
+
+        Returns
+        -------
+        int or None
+            The run's index in :attr:`design`, or None if the combination is not a run.
+
+        Examples
+        --------
+        >>> root = Path(__file__).resolve().parents[3]  # the book's root (an editable install)
+        >>> rec = reconstruct(PaperTables.read(root / "data" / "06-four-valve-air-engine", fig5_peak=(3.0, 500.0)))
+        >>> rec.run_of(rec.design.iloc[3].to_dict()) == rec.design.index[3]
+        True
+        >>> rec.run_of(dict.fromkeys(rec.design.columns, 0.0)) is None
+        True
+        """
         d = self.design
         hit = np.ones(len(d), bool)
         for f in d.columns:
@@ -494,7 +666,34 @@ class Reconstruction:
         return int(d.index[hit][0]) if hit.any() else None
 
     def table6_run(self, optimum: str | None = None, at: str | None = None) -> CycleResult:
-        """The run Table 6 is compared with: at our optimum (by ``optimum``), or at Table 7's combination."""
+        """The run Table 6 is compared with: at our optimum, or at Table 7's combination.
+
+        Parameters
+        ----------
+        optimum : {"best run", "grey"}, optional
+            Which of our optima; default ``readings.optimum``.
+        at : {"our optimum", "table 7"}, optional
+            Where Table 6 is read; default ``readings.table6_at``.
+
+        Returns
+        -------
+        CycleResult
+            The model at that combination, at the Fig. 10 operating point.
+
+        Raises
+        ------
+        ValueError
+            If ``at`` is ``"table 7"`` and the tables gave no Table 7.
+
+        Examples
+        --------
+        >>> root = Path(__file__).resolve().parents[3]  # the book's root (an editable install)
+        >>> rec = reconstruct(PaperTables.read(root / "data" / "06-four-valve-air-engine", fig5_peak=(3.0, 500.0)))
+        >>> rec.table6_run(at="table 7")  # the tables were read without Table 7
+        Traceback (most recent call last):
+        ...
+        ValueError: Table 7's combination was not given (PaperTables.table7)
+        """
         where = at or self.readings.table6_at
         if where == "table 7":
             if "table 7" not in self.at:
@@ -503,8 +702,18 @@ class Reconstruction:
         return self.at[optimum or self.readings.optimum]
 
     def outputs(self) -> dict:
-        """Every model result compared with a claim, keyed by claim id, plus auxiliary values (``aux.*``: the
-        calibrated constants, and the margins at which the predicates flip)."""
+        """Every model result compared with a claim, keyed by claim id, plus auxiliary values.
+
+        Returns
+        -------
+        dict
+            Claim id of ``data/06-four-valve-air-engine/claims.csv`` -> value (float, or bool for a statement),
+            plus ``aux.*``: the calibrated constants and the margins at which the predicates flip.
+
+        References
+        ----------
+        The paper's Secs. 3.6-6, Figs. 5, 6, 9, 10 and Tables 5-7.
+        """
         r, out = self.readings, {}
         four = self.fig5["four-valve"]
         out["fig5.peak_power"] = float(four["power [kW]"].max())
@@ -582,7 +791,14 @@ class Reconstruction:
         return out
 
     def reading_values(self) -> dict:
-        """Claim id -> {reading: value} for the readings that need no further runs (gap, optimum, Table 6's point)."""
+        """The values of the claims under the readings that need no further runs.
+
+        Returns
+        -------
+        dict
+            Claim id -> {reading: value} for the power gap, Table 6's point, our optimum (Table 7) and the
+            "less influence" statements of Fig. 10.
+        """
         out = {"fig5.power_gap": {"mean over the span": self.power_gap("mean"),
                                   "at the peak speed": self.power_gap("peak")}}
         for cid, attr, scale in (("table6.power", "power", 1e-3), ("table6.eff", "efficiency", 100.0),
@@ -599,7 +815,13 @@ class Reconstruction:
         return out
 
     def summary(self) -> pd.Series:
-        """Every numeric output (claim id -> value) as a pandas Series."""
+        """Every output of :meth:`outputs` as a series of floats.
+
+        Returns
+        -------
+        pandas.Series
+            Claim id -> value (statements as 0.0 or 1.0).
+        """
         return pd.Series({k: float(v) for k, v in self.outputs().items()}, name="reconstruction")
 
 
@@ -608,8 +830,34 @@ _FIG10_ONLY = ("fig10_clearance", "fig10_intake_passage")
 
 
 def two_valve_engine(engine, scale: float = 1.0):
-    """The two-valve counterpart of a four-valve ``engine``: one intake and one exhaust valve, their head
-    and passage diameters ``scale`` times the four-valve engine's (1: the same valves, half the flow area)."""
+    """The two-valve counterpart of a four-valve engine: one intake and one exhaust valve.
+
+    The valves' head and passage diameters are ``scale`` times the four-valve engine's (1: the same valves,
+    half the flow area); the paper's two-valve engine is not printed (it cites its ref. [16]).
+
+    Parameters
+    ----------
+    engine : Engine
+        The four-valve engine.
+    scale : float
+        Diameter of the single valves over the four-valve engine's [-], in [0.5, 2].
+
+    Returns
+    -------
+    Engine
+        The engine with one valve of each kind.
+
+    Raises
+    ------
+    ValueError
+        If ``scale`` lies outside [0.5, 2].
+
+    Examples
+    --------
+    >>> two = two_valve_engine(Engine(intake_valve_diameter=0.02), 1.2)
+    >>> two.n_intake, two.n_exhaust, round(two.intake_valve_diameter, 6)
+    (1, 1, 0.024)
+    """
     if not 0.5 <= float(scale) <= 2.0:
         raise ValueError(f"two_valve_scale must lie in [0.5, 2], got {scale!r}")
     return replace(engine, n_intake=1, n_exhaust=1,
@@ -772,6 +1020,11 @@ def friction_consequence(reconstruction: Reconstruction, fmeps, *, steps_per_rev
     pandas.DataFrame
         Indexed by ``fmep [kPa]``: ``peak speed [rpm]``, ``peak power [kW]``, ``friction torque [N m]``.
 
+    Raises
+    ------
+    ValueError
+        If a friction mean effective pressure is negative or not finite.
+
     Examples
     --------
     >>> root = Path(__file__).resolve().parents[3]  # the book's root (an editable install)
@@ -818,6 +1071,15 @@ def intake_mach(engine, result: CycleResult, kappa: float = KAPPA_AIR) -> float:
     -------
     float
         The mean Mach number [-] over the crank angles where the intake is open.
+
+    Raises
+    ------
+    ValueError
+        If ``kappa`` is not positive, or the intake never opens.
+
+    References
+    ----------
+    The paper's Sec. 3.6 (the four-valve engine "can achieve a low Mach number").
 
     Examples
     --------
@@ -903,13 +1165,20 @@ def claim_outputs(tables: PaperTables, *, steps_per_rev: int = 360, reuse: Recon
         RK4 steps per revolution.
     reuse : Reconstruction, optional
         See :func:`reconstruct`.
-    **inputs
+    **inputs : object
         Fields of :class:`Assumptions` and :class:`Readings` (the others keep their central values).
 
     Returns
     -------
     dict
         Claim id -> value.
+
+    Raises
+    ------
+    ValueError
+        If an input is not a field of :class:`Assumptions` or :class:`Readings`, or a value is invalid there.
+    CalibrationError
+        If the Fig. 5 calibration has no solution under these inputs.
 
     Examples
     --------

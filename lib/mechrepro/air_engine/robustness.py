@@ -86,7 +86,7 @@ def _claim_outputs_kw(tables, steps_per_rev, reuse, kwargs):
 class RobustnessStudy:
     """The evidence behind each reconstruction verdict: a sweep, one-at-a-time swings, pushed points.
 
-    Attributes
+    Parameters
     ----------
     inputs : list
         The declared :class:`~mechrepro.sweep.Uniform` and :class:`~mechrepro.sweep.Choice` inputs.
