@@ -38,14 +38,6 @@ import pytest
 # lists them); the machinery (book.*), validation, doe, signal.spectra, qft.examples and toolpath.gcode are
 # done and checked, and so is sweep apart from the function appended at its end.
 PENDING = {
-    # paper 06 (four-valve air engine)
-    "mechrepro.air_engine.components",  # 24 gaps
-    "mechrepro.air_engine.cycle",  # 18 gaps
-    "mechrepro.air_engine.paper",  # 35 gaps
-    "mechrepro.air_engine.plots",  # 11 gaps
-    "mechrepro.air_engine.robustness",  # 26 gaps
-    "mechrepro.air_engine.study",  # 14 gaps
-    "mechrepro.air_engine.unprinted",  # 3 gaps
     # paper 03 (cracked rotor, HHMS)
     "mechrepro.cracked_rotor",  # 64 gaps
     # paper 03's figures
@@ -83,9 +75,6 @@ PENDING = {
     "mechrepro.rotor",  # 29 gaps
     # step inputs and step-response measures (signal.spectra is done)
     "mechrepro.signal.steps",  # 6 gaps
-    # sweep: its classes and functions are done; one_at_a_time (appended at the end of the file by another helper,
-    # merged on main; the end of the file was left alone) lacks a Raises section
-    "mechrepro.sweep",  # 1 gap
     # paper 07's tool paths, apart from toolpath.gcode
     "mechrepro.toolpath.frustum",  # 2 gaps
     "mechrepro.toolpath.writers",  # 7 gaps

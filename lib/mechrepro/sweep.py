@@ -832,6 +832,11 @@ def one_at_a_time(inputs: Sequence[Uniform | Choice]) -> list[tuple[str, str, ob
         ``(input name, label, value)``: the labels are ``"low"`` and ``"high"`` for a :class:`Uniform`, the
         option's text for each option of a :class:`Choice` other than its central one.
 
+    Raises
+    ------
+    ValueError
+        If an input is neither a :class:`Uniform` nor a :class:`Choice`.
+
     Examples
     --------
     >>> one_at_a_time([Uniform("cd", 0.6, 0.9, "poppet valves"), Choice("p", ("gauge", "absolute"), "not said")])

@@ -67,7 +67,17 @@ def air_power_figure(statements, *, temperature: float = 293.15, gauge_mpa=(0.3,
 
 
 def valve_area_figure(engine: Engine):
-    """Fig. 8: effective intake and exhaust areas [mm^2] over one revolution of ``engine``.
+    """Fig. 8: effective intake and exhaust areas over one revolution of an engine.
+
+    Parameters
+    ----------
+    engine : Engine
+        The engine (its valve train and regulator).
+
+    Returns
+    -------
+    matplotlib.figure.Figure
+        One panel: the areas [mm^2] against crank angle after TDC [deg].
 
     Examples
     --------
@@ -87,8 +97,21 @@ def valve_area_figure(engine: Engine):
 
 
 def fig5_figure(rec: Reconstruction, peak: tuple[float, float] | None = None):
-    """Fig. 5: efficiency and power of the four- and two-valve engines over speed; the read span shaded and the
-    calibration point ``peak`` (power [kW], speed [rpm]) starred.
+    """Fig. 5: efficiency and power of the four- and two-valve engines over speed.
+
+    The span of the readings is shaded and the calibration point ``peak`` starred.
+
+    Parameters
+    ----------
+    rec : Reconstruction
+        The reconstruction (its ``fig5`` curves and readings).
+    peak : tuple of float, optional
+        The calibration target (power [kW], speed [rpm]) to mark; None: no mark.
+
+    Returns
+    -------
+    matplotlib.figure.Figure
+        Two panels: efficiency [%] and power [kW] against speed [rpm].
 
     Examples
     --------
@@ -118,6 +141,16 @@ def fig5_figure(rec: Reconstruction, peak: tuple[float, float] | None = None):
 def fig6_figure(rec: Reconstruction):
     """Fig. 6: output power and efficiency of the four-valve engine over the supply pressure.
 
+    Parameters
+    ----------
+    rec : Reconstruction
+        The reconstruction (its ``fig6`` curve).
+
+    Returns
+    -------
+    matplotlib.figure.Figure
+        One panel: power [kW] (left axis) and efficiency [%] (right axis) against supply pressure [MPa].
+
     Examples
     --------
     >>> from pathlib import Path
@@ -141,7 +174,20 @@ def fig6_figure(rec: Reconstruction):
 
 
 def fig10_figure(rec: Reconstruction, parameters=(("IVC", "deg"), ("EPD", "mm"))):
-    """Fig. 10: efficiency (top) and power (bottom) against two of the eight parameters.
+    """Fig. 10: efficiency (top) and power (bottom) against some of the eight parameters.
+
+    Parameters
+    ----------
+    rec : Reconstruction
+        The reconstruction (its ``fig10`` one-factor studies).
+    parameters : sequence of tuple of str
+        ``(parameter, unit)`` of each column of panels: keys of ``rec.fig10`` (LC, IVL, IVC, IHD, EVL, EVC, EPD,
+        EHD) and the unit of their table (mm or deg).
+
+    Returns
+    -------
+    matplotlib.figure.Figure
+        Two rows of panels, one column per parameter: efficiency [%] and power [kW] against its value.
 
     Examples
     --------
@@ -165,7 +211,17 @@ def fig10_figure(rec: Reconstruction, parameters=(("IVC", "deg"), ("EPD", "mm"))
 
 
 def spans_figure(rec: Reconstruction):
-    """How much each of the eight Fig. 10 parameters moves the power [kW] and the efficiency [points].
+    """How much each of the eight Fig. 10 parameters moves the power and the efficiency.
+
+    Parameters
+    ----------
+    rec : Reconstruction
+        The reconstruction (its ``spans``).
+
+    Returns
+    -------
+    matplotlib.figure.Figure
+        Two bar panels: the span of power [kW] and of efficiency [percentage points] of each parameter.
 
     Examples
     --------

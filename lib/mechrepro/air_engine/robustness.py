@@ -106,6 +106,26 @@ class RobustnessStudy:
     joint : dict
         Label -> (inputs, outputs) of the points that aim at several printed values at once
         (:func:`joint_consistency`).
+
+    Examples
+    --------
+    A study of a toy function of two inputs, built by hand (:func:`robustness_study` builds it for the paper):
+
+    >>> from mechrepro.sweep import sweep
+    >>> def f(a, b):
+    ...     return {"y": 2 * a - b, "ok": bool(2 * a > b)}
+    >>> ins = [Uniform("a", 0.0, 1.0, "a range"), Uniform("b", 0.0, 1.0, "a range")]
+    >>> centre = {"a": 0.5, "b": 0.5}
+    >>> swings = pd.DataFrame([{"input": n, "setting": lab, **f(**(centre | {n: v}))}
+    ...                        for n, lab, v in one_at_a_time(ins)])
+    >>> study = RobustnessStudy(inputs=ins, central=f(**centre), sweep=sweep(f, ins, samples=4, processes=1),
+    ...                         swings=swings, pushed={})
+    >>> study.centre(), study.bounds("y"), len(study.points())  # central, 4 samples, 4 swings
+    ({'a': 0.5, 'b': 0.5}, (-0.5, 1.5), 9)
+    >>> study.deciding("y", top=1)["input"].tolist()  # a moves y twice as far as b
+    ['a']
+    >>> study.robustness("y").range, study.moved({"a": 1.0, "b": 0.5})
+    ((-0.5, 1.5), [('a', 1.0)])
     """
 
     inputs: list
@@ -117,12 +137,24 @@ class RobustnessStudy:
     joint: dict = field(default_factory=dict)
 
     def centre(self) -> dict:
-        """The central value of every input."""
+        """The central value of every input.
+
+        Returns
+        -------
+        dict
+            Input name -> its central value (a number or an option).
+        """
         return {i.name: i.central for i in self.inputs}
 
     def points(self) -> list[tuple[str, dict, dict]]:
-        """Every evaluated point as ``(kind, inputs, outputs)``: central, samples, swings, pushed, witness, joint
-        (each with the full set of inputs)."""
+        """Every evaluated point as ``(kind, inputs, outputs)``.
+
+        Returns
+        -------
+        list of tuple
+            ``(kind, inputs, outputs)`` for the central point, the sweep samples, the swings, the pushed, witness
+            and joint points (in that order), each with the full set of inputs.
+        """
         centre = self.centre()
         names = [i.name for i in self.inputs]
         outs = list(self.central)
@@ -139,15 +171,37 @@ class RobustnessStudy:
         return pts
 
     def values(self, output: str) -> np.ndarray:
-        """Every computed value of an output: central, sweep samples, swings, pushed, witness and joint points."""
+        """Every computed value of an output: central, sweep samples, swings, pushed, witness and joint points.
+
+        Parameters
+        ----------
+        output : str
+            The output (claim id or ``aux.*`` key).
+
+        Returns
+        -------
+        numpy.ndarray
+            The values (object dtype: numbers or bools), the central one first.
+        """
         vals = [self.central[output], *self.sweep.frame[output], *self.swings[output]]
         for group in (self.pushed, self.witnesses, self.joint):
             vals += [out[output] for _, out in group.values()]
         return np.asarray(vals, dtype=object)
 
     def bounds(self, output: str) -> tuple[float, float]:
-        """Smallest and largest computed value of a numeric output over every evaluated point (NaN, where the
-        output is undefined, left out)."""
+        """Smallest and largest computed value of a numeric output over every evaluated point.
+
+        Parameters
+        ----------
+        output : str
+            The output (claim id or ``aux.*`` key).
+
+        Returns
+        -------
+        tuple of float
+            ``(lowest, highest)``, the output's unit; NaN values (where it is undefined) are left out, and both
+            are NaN when no value is finite.
+        """
         x = self.values(output).astype(float)
         x = x[np.isfinite(x)]
         return (float(x.min()), float(x.max())) if len(x) else (float("nan"), float("nan"))
@@ -158,6 +212,17 @@ class RobustnessStudy:
         Numbers: the range over all points. Predicates: the fraction of points where it holds, and for a
         threshold the value at which it flips at the central choice of the rest (from the auxiliary margin,
         without further runs).
+
+        Parameters
+        ----------
+        output : str
+            The output (a claim id).
+
+        Returns
+        -------
+        mechrepro.book.claims.Robustness
+            The declared inputs and readings, the number of points, the central value and the range (numbers)
+            or the fraction where it holds and ``flips_at`` (predicates).
         """
         from ..book.claims import Robustness
 
@@ -179,17 +244,39 @@ class RobustnessStudy:
                           central=float(central), range=(lo, hi))
 
     def check(self, claims, ids, *, readings: Mapping | None = None) -> None:
-        """Check the claims ``ids`` of a :class:`~mechrepro.book.claims.Claims` with their central value, their
-        readings (claim id -> {reading: value}; only where there are several) and their robustness record."""
+        """Check claims with their central value, their readings and their robustness record.
+
+        Parameters
+        ----------
+        claims : mechrepro.book.claims.Claims
+            The paper's claims table (checked in place).
+        ids : sequence of str
+            The claim ids to check (outputs of the study).
+        readings : mapping, optional
+            Claim id -> {reading: value}; passed on only where a claim has several readings.
+        """
         for cid in ids:
             alternatives = (readings or {}).get(cid)
             claims.check(cid, self.central[cid], readings=alternatives if alternatives and len(alternatives) > 1
                          else None, robustness=self.robustness(cid))
 
     def table(self, claims, statuses=("discrepancy", "inconclusive")) -> pd.DataFrame:
-        """One row per swept claim with one of ``statuses``: printed and central values, the swept range (or the
-        share of points where a predicate holds), and the input whose swing decides it (for a predicate: the swing
-        of its margin)."""
+        """One row per swept claim with one of ``statuses``: what the sweep found and which input decides it.
+
+        Parameters
+        ----------
+        claims : mechrepro.book.claims.Claims
+            The checked claims table.
+        statuses : sequence of str
+            The statuses of the rows to show.
+
+        Returns
+        -------
+        pandas.DataFrame
+            Per claim: printed and central values, the swept range (or the share of points where a predicate
+            holds), the status, the input whose swing decides it and that swing (for a predicate: the swing of
+            its margin), and the witness when there are witnesses.
+        """
         rows = []
         for c in claims:
             if c.status not in statuses or c.robustness is None or c.id not in self.central:
@@ -209,8 +296,23 @@ class RobustnessStudy:
         return pd.DataFrame(rows)
 
     def moved(self, kwargs: Mapping, top: int = 3) -> list[tuple[str, object]]:
-        """The ``top`` inputs of a point farthest from their central values (in the unit of their range; a
-        reading other than the central one counts as a full move), as (name, value)."""
+        """The inputs of a point farthest from their central values.
+
+        Distances are in the unit of each range (moves below 2 % are ignored); a reading other than the
+        central one counts as a full move.
+
+        Parameters
+        ----------
+        kwargs : mapping
+            The point: input name -> value, for every input.
+        top : int
+            How many inputs to return at most.
+
+        Returns
+        -------
+        list of tuple
+            ``(name, value)``, the farthest first.
+        """
         moves = []
         for i in self.inputs:
             v = kwargs[i.name]
@@ -224,7 +326,20 @@ class RobustnessStudy:
         return [(n, v) for _, n, v in sorted(moves, key=lambda m: -m[0])[:top]]
 
     def witness_text(self, output: str, top: int = 3) -> str:
-        """The witness point of an output in words: its value there and the inputs it moves most."""
+        """The witness point of an output in words: its value there and the inputs it moves most.
+
+        Parameters
+        ----------
+        output : str
+            The output (a claim id).
+        top : int
+            How many moved inputs to name.
+
+        Returns
+        -------
+        str
+            E.g. ``"0.5 at a = 1"``, or ``"none evaluated"`` when the output has no witness.
+        """
         if output not in self.witnesses:
             return "none evaluated"
         kw, out = self.witnesses[output]
@@ -232,7 +347,21 @@ class RobustnessStudy:
         return f"{_fmt(out[output])} at {moved or 'the central choice'}"
 
     def deciding(self, output: str, top: int = 2) -> pd.DataFrame:
-        """The inputs whose one-at-a-time swing moves an output the most (input, lowest, highest, swing)."""
+        """The inputs whose one-at-a-time swing moves an output the most.
+
+        Parameters
+        ----------
+        output : str
+            The output (a numeric claim id or ``aux.*`` margin).
+        top : int
+            How many inputs to return.
+
+        Returns
+        -------
+        pandas.DataFrame
+            Columns ``input``, ``lowest``, ``highest`` (over its settings and the central value, the output's unit)
+            and ``swing`` (their difference), the largest swing first.
+        """
         sw = self.swings
         c = float(self.central[output])
         rows = []
@@ -288,6 +417,11 @@ def robustness_study(tables: PaperTables, central: Reconstruction, inputs, targe
     Returns
     -------
     RobustnessStudy
+
+    Raises
+    ------
+    ValueError
+        If a predicate in ``targets`` has no known margin to push.
 
     Examples
     --------
@@ -412,6 +546,11 @@ def find_witnesses(study: RobustnessStudy, tables: PaperTables, claims, ids, *, 
     RobustnessStudy
         The same study, with ``witnesses``.
 
+    Raises
+    ------
+    ValueError
+        If ``iterations`` is negative.
+
     Examples
     --------
     About one model evaluation per row and round, so not run here:
@@ -518,6 +657,11 @@ def joint_consistency(study: RobustnessStudy, tables: PaperTables, claims, ids, 
         reproduces it, and the inputs that pull it against another row (``pulls``: input up/down).
         ``attrs["point"]`` holds the joint point's inputs and ``attrs["conflicts"]`` a frame of the inputs
         that rows pull in opposite directions.
+
+    Raises
+    ------
+    ValueError
+        If no numeric claim (defined at the central choice) is among ``ids``, or ``rounds`` is below 1.
 
     Examples
     --------

@@ -37,6 +37,11 @@ def unprinted_inputs(assumptions: Assumptions | None = None, readings: Readings 
     list of mechrepro.sweep.Uniform and mechrepro.sweep.Choice
         For :func:`mechrepro.sweep.sweep` over :func:`claim_outputs`.
 
+    Raises
+    ------
+    ValueError
+        If a central choice lies outside its declared range (or is not one of its options).
+
     Examples
     --------
     >>> [i.name for i in unprinted_inputs()][:3]
@@ -202,6 +207,26 @@ def fig2_temperature_window(statements, *, pressure_reading: str, relative_to: s
 def fig2_inputs(temperature: float = 293.15) -> list:
     """The unprinted inputs of the Fig. 2 statements: the air temperature and two readings.
 
+    Parameters
+    ----------
+    temperature : float
+        Central air temperature [K], within the declared 250-303 K.
+
+    Returns
+    -------
+    list of mechrepro.sweep.Uniform and mechrepro.sweep.Choice
+        The temperature [K], the pressure reading (gauge or absolute) and the reference of the kinetic share
+        (total or expansion power), for :func:`mechrepro.sweep.sweep` over :func:`fig2_outputs`.
+
+    Raises
+    ------
+    ValueError
+        If ``temperature`` lies outside the declared range.
+
+    References
+    ----------
+    The paper's Sec. 1 on Fig. 2 and Sec. 3.7 (working temperatures).
+
     Examples
     --------
     >>> [i.name for i in fig2_inputs()]
@@ -320,6 +345,11 @@ def fig2_joint_readings(readings: dict) -> dict:
     -------
     dict
         ``"sec1.fig2.<statement>"`` -> {reading: True} for the joint readings (empty dicts when there is none).
+
+    Raises
+    ------
+    ValueError
+        If ``readings`` has no ``"sec1.fig2.<statement>"`` entry.
 
     Examples
     --------
