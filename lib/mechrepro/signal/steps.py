@@ -52,10 +52,15 @@ def step_input(t, *, t0: float = 0.0, amplitude: float = 1.0):
     float or numpy.ndarray
         The signal at ``t``.
 
+    Raises
+    ------
+    ValueError
+        When ``t``, ``t0`` or ``amplitude`` is not finite.
+
     Examples
     --------
-    >>> step_input([0.0, 2.0], t0=1.0, amplitude=4e3).tolist()
-    [0.0, 4000.0]
+    >>> step_input([0.0, 2.0], t0=1.0, amplitude=2.5).tolist()
+    [0.0, 2.5]
     """
     t = finite("t", t)
     t0 = float(finite("t0", t0))
@@ -82,10 +87,17 @@ def filtered_step_input(t, *, t0: float = 0.0, amplitude: float = 1.0, tau: floa
     float or numpy.ndarray
         The signal at ``t``.
 
+    Raises
+    ------
+    ValueError
+        When ``t``, ``t0`` or ``amplitude`` is not finite, or ``tau`` is not positive.
+
     Examples
     --------
-    >>> round(filtered_step_input(3.01, t0=3.0, amplitude=5e-3, tau=0.01) * 1e3, 4)
-    3.1606
+    One time constant after the start the signal is ``1 - 1/e`` of its final value:
+
+    >>> round(float(filtered_step_input(1.5, t0=1.0, amplitude=2.0, tau=0.5)), 4)
+    1.2642
     """
     t = finite("t", t)
     t0 = float(finite("t0", t0))
@@ -173,6 +185,12 @@ def max_step_difference(sys_a, sys_b, t) -> float:
     float
         ``max |y_a(t) - y_b(t)| / |y_a(inf)|`` [-].
 
+    Raises
+    ------
+    ValueError
+        When ``t`` is not finite, has fewer than two samples, does not increase or does not start at 0, or
+        ``sys_a`` has a zero or infinite DC gain.
+
     Examples
     --------
     >>> g = control.tf([1.0], [1.0, 1.0])
@@ -209,6 +227,12 @@ def step_responses_agree(sys_a, sys_b, *, t, threshold: float) -> bool:
     bool
         ``max_step_difference(a, b, t) < threshold`` for every pair.
 
+    Raises
+    ------
+    ValueError
+        When ``threshold`` is not positive, the sequences differ in length, or a pair fails the checks of
+        :func:`max_step_difference`.
+
     Examples
     --------
     >>> g = control.tf([1.0], [1.0, 1.0])
@@ -241,6 +265,11 @@ def step_info_table(systems, *, t, threshold: float = 0.02):
         One row per system: ``Overshoot`` [%], ``SettlingTime`` [s], ``RiseTime``
         [s] (10-90 %) and ``Peak``.
 
+    Raises
+    ------
+    ValueError
+        When ``t`` is not finite or ``threshold`` is not positive.
+
     Examples
     --------
     >>> tab = step_info_table({"lag": control.tf([1.0], [0.05, 1.0])}, t=np.linspace(0, 1, 10001), threshold=0.01)
@@ -269,6 +298,11 @@ def max_bode_difference(sys_a, sys_b, omega) -> tuple[float, float]:
     -------
     (float, float)
         The largest magnitude difference [dB] and phase difference [deg] over ``omega``.
+
+    Raises
+    ------
+    ValueError
+        When an element of ``omega`` is not positive and finite.
 
     Notes
     -----

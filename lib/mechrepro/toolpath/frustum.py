@@ -58,8 +58,8 @@ def frustum_layers(wall_angle_deg: float, height: float, step_down: float, top_r
 
     Examples
     --------
-    >>> frustum_layers(60.0, 50.0, 1.0, 50.0)
-    50
+    >>> frustum_layers(30.0, 12.0, 2.0, 40.0)
+    6
     """
     for name, v in (("wall angle", wall_angle_deg), ("height", height), ("step down", step_down),
                     ("top radius", top_radius)):
@@ -109,6 +109,11 @@ def layer_radii(wall_angle_deg: float, height: float, step_down: float, top_radi
     z, r : numpy.ndarray
         Depths ``z_k = -k Δz`` [mm, negative] and radii ``r_k = R_top - k Δz / tan φ`` [mm].
 
+    Raises
+    ------
+    ValueError
+        For a geometry :func:`frustum_layers` rejects (naming the input).
+
     Examples
     --------
     >>> z, r = layer_radii(45, 2, 1, 10)
@@ -138,7 +143,8 @@ def frustum_gcode(wall_angle_deg: float, height: float, step_down: float, top_ra
         must be a whole number of step-downs and the cone must not close.
     feed : float
         Forming feed [mm/min].
-    strategy : 'contour' or 'spiral'
+    strategy : {'contour', 'spiral'}
+        Layer by layer contours joined by step-downs, or one descending spiral.
     arcs : bool
         Contour strategy only: full circles as G2 (True) or as G1 chords.
     chord_tol : float
@@ -150,6 +156,12 @@ def frustum_gcode(wall_angle_deg: float, height: float, step_down: float, top_ra
     -------
     str
         The program (G21, G90, G17, G94), ending in M30.
+
+    Raises
+    ------
+    ValueError
+        For a geometry :func:`frustum_layers` rejects, a feed that is not a positive number, or an unknown
+        ``strategy``.
 
     Examples
     --------

@@ -88,6 +88,12 @@ def to_apdl(path: ToolPath, *, digits: int = 6, names=("UUX", "UUY", "UUZ", "TTI
     str
         ``*DIM`` and ``*SET`` commands, one point per ``*SET``, decimal points whatever the locale.
 
+    Raises
+    ------
+    ValueError
+        For an empty path, ``digits`` that is not a whole number from 0 to 12, ``names`` that are not four,
+        or a value that is not finite or too large for ``digits`` decimals.
+
     References
     ----------
     Fig. 5 of the tool-path paper of SV-JME 64 (2018) 10.
@@ -151,6 +157,19 @@ def to_lsdyna(path: ToolPath, *, pid: int = 1, first_lcid: int = 1) -> str:
     -------
     str
         The keyword file.
+
+    Raises
+    ------
+    ValueError
+        For a path of fewer than two points, times that do not increase strictly, or an id that does not fit
+        a 10-character field.
+
+    Examples
+    --------
+    >>> from mechrepro.toolpath import parse_gcode
+    >>> text = to_lsdyna(parse_gcode("G1 X1.5 Y0 Z0 F600\\nX3", warn=False))
+    >>> text.splitlines()[8:10]
+    ['    0.0000000000e+00    0.0000000000e+00', '    1.5000000000e-01    1.5000000000e+00']
     """
     n = len(path)
     if n < 2:
@@ -189,6 +208,19 @@ def to_csv(path: ToolPath, *, digits: int = 6) -> str:
     -------
     str
         CSV text with a header row.
+
+    Raises
+    ------
+    ValueError
+        For a value that is not finite or too large to write with ``digits`` decimals.
+
+    Examples
+    --------
+    >>> from mechrepro.toolpath import parse_gcode
+    >>> print(to_csv(parse_gcode("G1 X1.5 Y0 Z0 F600\\nX3", warn=False), digits=2), end="")
+    index,x_mm,y_mm,z_mm,t_s,line,kind
+    1,1.50,0.00,0.00,0.00,1,start
+    2,3.00,0.00,0.00,0.15,2,feed
     """
     extra = path.e is not None
     out = ["index,x_mm,y_mm,z_mm,t_s,line,kind" + (",e_mm" if extra else "")]
@@ -213,12 +245,24 @@ def render(path: ToolPath, fmt: str, **options) -> str:
         The tool path.
     fmt : str
         One of :data:`FORMATS`.
-    **options
-        Keyword options of the writer.
+    **options : dict
+        Keyword options of the writer (e.g. ``digits``; see :func:`to_apdl`, :func:`to_lsdyna`, :func:`to_csv`).
 
     Returns
     -------
     str
+        The text the writer returns.
+
+    Raises
+    ------
+    ValueError
+        For an unknown ``fmt``, or input the writer rejects.
+
+    Examples
+    --------
+    >>> from mechrepro.toolpath import parse_gcode
+    >>> render(parse_gcode("G1 X1 Y0 Z0 F600\\nX2", warn=False), "csv", digits=1).splitlines()[2]
+    '2,2.0,0.0,0.0,0.1,2,feed'
     """
     if fmt == "apdl":
         return to_apdl(path, **options)
@@ -240,13 +284,29 @@ def write(path: ToolPath, output: str | Path, fmt: str, **options) -> Path:
         File to write; it appears only when the whole text is written.
     fmt : str
         One of :data:`FORMATS`.
-    **options
-        Keyword options of the writer.
+    **options : dict
+        Keyword options of the writer (see :func:`render`).
 
     Returns
     -------
     Path
         ``output``.
+
+    Raises
+    ------
+    ValueError
+        For an unknown ``fmt`` or input the writer rejects (no file is left behind).
+    OSError
+        When the file cannot be written.
+
+    Examples
+    --------
+    >>> import tempfile
+    >>> from mechrepro.toolpath import parse_gcode
+    >>> with tempfile.TemporaryDirectory() as d:
+    ...     out = write(parse_gcode("G1 X1 Y0 Z0 F600\\nX2", warn=False), Path(d) / "path.csv", "csv")
+    ...     out.read_text().count("\\n")
+    3
     """
     chunks = (_apdl_chunks(path, **options) if fmt == "apdl"
               else [render(path, fmt, **options).encode("ascii", "replace")])
