@@ -84,8 +84,10 @@ def _points(xyz, what: str = "the points") -> np.ndarray:
 
 
 def eq1_times(xyz, *, feed: float, t0: float = 0.0) -> np.ndarray:
-    """Times of the points of a polyline by Eq. (1): each point the previous one's time
-    plus the distance between them over the feed.
+    """Times of the points of a polyline by Eq. (1): the previous point's time plus the distance over the feed.
+
+    Each time is ``t_k = t_(k-1) + 60 |P_k - P_(k-1)| / f`` with the distance of Eq. (1) and the feed ``f`` in
+    mm/min.
 
     Parameters
     ----------
@@ -101,6 +103,12 @@ def eq1_times(xyz, *, feed: float, t0: float = 0.0) -> np.ndarray:
     -------
     numpy.ndarray, shape (n,)
         Times [s], ``t0`` first.
+
+    Raises
+    ------
+    ValueError
+        For ``xyz`` that is not an (n, 2) or (n, 3) array, a feed that is not positive, or a start time that
+        is not finite.
 
     References
     ----------
@@ -209,7 +217,7 @@ def chained_times(points: pd.DataFrame, anchors: Mapping, *, feed: float, half_u
 class TimeMatch:
     """Which printed time belongs to which point (:func:`match_times`).
 
-    Attributes
+    Parameters
     ----------
     times : dict
         Point number -> printed time [s] under the best placement.
@@ -276,13 +284,13 @@ def match_times(points: pd.DataFrame, times: Sequence[float], *, feed: float, to
     Raises
     ------
     ValueError
-        If there are more times than points.
+        If there are more times than points, or the feed is not positive.
 
     Examples
     --------
     >>> import pandas as pd
     >>> pts = pd.DataFrame({"x": [0.0, 10.0, 20.0, 30.0], "y": 0.0}, index=[1, 2, 3, 4])
-    >>> m = match_times(pts, [0.0, 1.2, 1.8], feed=1000.0)
+    >>> m = match_times(pts, [0.0, 2.0, 3.0], feed=600.0)
     >>> m.missing, m.matched
     ((2,), 2)
     """
@@ -342,10 +350,15 @@ class Frustum:
     name : str
         A label (e.g. ``phi60_H50_dz1``).
 
+    Raises
+    ------
+    ValueError
+        For a geometry :func:`mechrepro.toolpath.frustum_layers` rejects (naming the input).
+
     Examples
     --------
-    >>> Frustum(60.0, 50.0, 1.0, top_radius=50.0).layers
-    50
+    >>> Frustum(30.0, 12.0, 2.0, top_radius=40.0).layers
+    6
     """
 
     wall_angle_deg: float
@@ -372,7 +385,7 @@ class Frustum:
 class ToolPathStudy:
     """The generated and converted tool paths of several parts (:func:`frustum_tool_paths`).
 
-    Attributes
+    Parameters
     ----------
     paths : dict
         Part name -> :class:`mechrepro.toolpath.ToolPath` (the converted program).
@@ -412,10 +425,20 @@ def frustum_tool_paths(parts: Sequence[Frustum], *, feed: float, strategy: str =
     Returns
     -------
     ToolPathStudy
+        The converted paths, the contours of each part and the table of counts and times.
+
+    Raises
+    ------
+    ValueError
+        For parts without distinct names, a feed that is not positive, or an unknown ``strategy``.
+
+    References
+    ----------
+    Sec. 3 and Figs. 5 and 6 of the tool-path paper (the case study's parts and the APDL arrays).
 
     Examples
     --------
-    >>> study = frustum_tool_paths([Frustum(45.0, 2.0, 1.0, top_radius=10.0, name="demo")], feed=1000.0)
+    >>> study = frustum_tool_paths([Frustum(45.0, 2.0, 1.0, top_radius=10.0, name="demo")], feed=600.0)
     >>> row = study.table.loc["demo"]
     >>> int(row["layers"]), bool(row["arrays match points"])
     (2, True)
@@ -461,10 +484,15 @@ class SpifProcess:
     tool_diameter : float
         Diameter of the hemispherical tool d_t [mm].
 
+    Raises
+    ------
+    ValueError
+        Naming the input that is not positive and finite.
+
     Examples
     --------
-    >>> SpifProcess(tensile_strength=300.0, thickness=1.0, tool_diameter=10.0).thickness
-    1.0
+    >>> SpifProcess(tensile_strength=300.0, thickness=0.8, tool_diameter=12.0).thickness
+    0.8
     """
 
     tensile_strength: float
@@ -492,14 +520,19 @@ def sine_law_thickness(thickness, wall_angle_deg):
     float or numpy.ndarray
         Wall thickness [mm].
 
+    Raises
+    ------
+    ValueError
+        For a thickness that is not positive, or a wall angle outside (0, 90) degrees.
+
     References
     ----------
     Jeswiet et al., CIRP Annals 54(2), 2005 (the sine law of SPIF).
 
     Examples
     --------
-    >>> round(sine_law_thickness(1.0, 60.0), 12)
-    0.5
+    >>> round(float(sine_law_thickness(2.0, 45.0)), 6)
+    1.414214
     """
     t0 = positive("the thickness", thickness)
     return _result(t0 * np.cos(np.radians(_angle(wall_angle_deg))))
@@ -535,8 +568,8 @@ def aerens_axial_force(process: SpifProcess, *, step_down, wall_angle_deg):
 
     Examples
     --------
-    >>> round(aerens_axial_force(SpifProcess(300.0, 1.0, 10.0), step_down=0.5, wall_angle_deg=50.0))
-    1667
+    >>> round(float(aerens_axial_force(SpifProcess(300.0, 0.8, 12.0), step_down=0.4, wall_angle_deg=35.0)))
+    1107
     """
     if not isinstance(process, SpifProcess):
         raise TypeError(f"process must be a SpifProcess, got {type(process).__name__}")
