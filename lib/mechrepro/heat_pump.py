@@ -156,6 +156,12 @@ def cop_collector_heat_pump(t4_celsius, t2_celsius, xi):
     float or numpy.ndarray
         ``xi T4 / (T4 - T2)`` in absolute temperatures [-].
 
+    Raises
+    ------
+    ValueError
+        If ``xi`` is outside (0, 1], the outlet is not warmer than the collector, or a temperature is below
+        absolute zero or not finite.
+
     References
     ----------
     Eq. (1) of the paper.
@@ -185,6 +191,12 @@ def cop_air_water(t4_celsius, t_ambient_celsius, xi):
     float or numpy.ndarray
         ``xi T4 / (T4 - T_am)`` in absolute temperatures [-].
 
+    Raises
+    ------
+    ValueError
+        If ``xi`` is outside (0, 1], the outlet is not warmer than the air, or a temperature is below
+        absolute zero or not finite.
+
     References
     ----------
     Eq. (2) of the paper.
@@ -213,14 +225,20 @@ def exergetic_efficiency(cop, t4_celsius, t_source_celsius):
         ``xi`` [-]. Values above 1 are returned unchanged: they flag
         temperatures that cannot give that COP.
 
+    Raises
+    ------
+    ValueError
+        If the COP is not positive, the outlet is not warmer than the source, or a temperature is below
+        absolute zero or not finite.
+
     References
     ----------
     Eqs. (1)-(2) of the paper, solved for ``xi``.
 
     Examples
     --------
-    >>> round(exergetic_efficiency(cop_air_water(42.0, 7.0, 0.37), 42.0, 7.0), 12)
-    0.37
+    >>> round(exergetic_efficiency(cop_air_water(45.0, 5.0, 0.4), 45.0, 5.0), 12)
+    0.4
     """
     c = positive("a COP", cop)
     return scalar_or_array(c / np.asarray(carnot_cop(t4_celsius, t_source_celsius)))
@@ -272,7 +290,7 @@ def lift_for_gain(gain, surplus_k):
     Parameters
     ----------
     gain : float or array_like
-        Relative COP gain ``COP_c / COP_a - 1`` [-] (0.38 for "38 %"), above -1.
+        Relative COP gain ``COP_c / COP_a - 1`` [-] (0.25 for "25 %"), above -1.
     surplus_k : float or array_like
         Collector surplus ``s = T2 - T_am`` [K], nonzero and of the sign of ``gain``
         (a warmer collector gains, a colder one loses).
@@ -281,6 +299,11 @@ def lift_for_gain(gain, surplus_k):
     -------
     float or numpy.ndarray
         ``L = T4 - T_am = s (1 + gain) / gain`` [K].
+
+    Raises
+    ------
+    ValueError
+        If a gain is not above -1, a value is not finite, or gain and surplus are zero or of opposite signs.
 
     References
     ----------
@@ -312,6 +335,11 @@ def surplus_for_gain(gain, lift_k):
     -------
     float or numpy.ndarray
         ``s = L gain / (1 + gain)`` [K].
+
+    Raises
+    ------
+    ValueError
+        If a gain is not above -1, or the lift is not positive and finite.
 
     References
     ----------
@@ -451,10 +479,17 @@ def exceeds_by(*, reading, margin_k, higher, lower):
     bool
         True when ``higher[reading][i] - lower[i] > margin_k`` for every ``i``.
 
+    Raises
+    ------
+    ValueError
+        For an unknown ``reading``, values that are not finite, or series of different lengths.
+
     Examples
     --------
-    >>> exceeds_by(reading="a", margin_k=5.0, higher={"a": [51.0, 50.0]}, lower=[36.0, 27.0])
+    >>> exceeds_by(reading="a", margin_k=5.0, higher={"a": [40.0, 35.0]}, lower=[30.0, 28.0])
     True
+    >>> exceeds_by(reading="a", margin_k=8.0, higher={"a": [40.0, 35.0]}, lower=[30.0, 28.0])
+    False
     """
     if reading not in higher:
         raise ValueError(f"unknown reading {reading!r}; readings are {', '.join(map(str, higher))}")
@@ -486,6 +521,12 @@ def mean_specific_heat(temperature_k, cp, t_from_celsius, t_to_celsius):
     float
         The mean specific heat [kJ/(kg K)]: the ``c_w`` for which
         ``m c_w (T5 - T5int)`` (Eq. 3) is the enthalpy change of the water.
+
+    Raises
+    ------
+    ValueError
+        For a table that is not at least two increasing temperatures with one positive cp each, or a range
+        that is not increasing and inside the table.
 
     References
     ----------
@@ -536,9 +577,9 @@ class Boiler:
 
     Examples
     --------
-    >>> boiler = Boiler(volume_l=1000.0, c_w=3.6, t_initial_celsius=18.0)
-    >>> boiler.heat(19.0), boiler.final_temperature(1.0)
-    (1.0, 19.0)
+    >>> boiler = Boiler(volume_l=1000.0, c_w=3.6, t_initial_celsius=20.0)
+    >>> boiler.heat(21.0), boiler.final_temperature(1.0)
+    (1.0, 21.0)
     """
 
     volume_l: float = 300.0
@@ -574,12 +615,51 @@ class Boiler:
         -------
         float or numpy.ndarray
             ``Q`` [kWh].
+
+        Raises
+        ------
+        ValueError
+            If the final temperature is not finite.
+
+        References
+        ----------
+        Eq. (3) of the paper.
+
+        Examples
+        --------
+        >>> Boiler(volume_l=500.0, c_w=3.6, t_initial_celsius=20.0).heat([20.0, 30.0]).tolist()
+        [0.0, 5.0]
         """
         t5 = finite("final temperature", t_final_celsius)
         return scalar_or_array(self.heat_capacity * (t5 - float(self.t_initial_celsius)) / KJ_PER_KWH)
 
     def final_temperature(self, heat_kwh):
-        """Boiler temperature after storing ``heat_kwh`` [kWh]: Eq. (3) solved for ``T5`` [°C]."""
+        """Boiler temperature after storing a heat: Eq. (3) solved for ``T5``.
+
+        Parameters
+        ----------
+        heat_kwh : float or array_like
+            Heat stored ``Q`` [kWh]; a negative heat cools the water.
+
+        Returns
+        -------
+        float or numpy.ndarray
+            ``T5 = T5int + Q / (m c_w)`` [°C].
+
+        Raises
+        ------
+        ValueError
+            If the heat is not finite.
+
+        References
+        ----------
+        Eq. (3) of the paper.
+
+        Examples
+        --------
+        >>> Boiler(volume_l=500.0, c_w=3.6, t_initial_celsius=20.0).final_temperature(5.0)
+        30.0
+        """
         q = finite("heat", heat_kwh)
         return scalar_or_array(float(self.t_initial_celsius) + q * KJ_PER_KWH / self.heat_capacity)
 
@@ -602,8 +682,8 @@ def final_temperatures(*, heats: dict, volume_l: float, c_w: float, t_initial_ce
 
     Examples
     --------
-    >>> final_temperatures(heats={"day": 1.0}, volume_l=1000.0, c_w=3.6, t_initial_celsius=18.0)
-    {'day': 19.0}
+    >>> final_temperatures(heats={"day": 1.0}, volume_l=1000.0, c_w=3.6, t_initial_celsius=20.0)
+    {'day': 21.0}
     """
     boiler = Boiler(volume_l=volume_l, c_w=c_w, t_initial_celsius=t_initial_celsius, density_kg_per_l=density_kg_per_l)
     return {name: float(boiler.final_temperature(q)) for name, q in heats.items()}
@@ -624,6 +704,15 @@ def cop_gain_grid(surplus_k, lift_k, *, min_gap_k: float = 1.0) -> np.ndarray:
     -------
     numpy.ndarray
         ``100 (L / (L - s) - 1)`` [%] (:func:`cop_ratio`), NaN outside its domain.
+
+    Raises
+    ------
+    ValueError
+        If a surplus or lift is not finite, or the two do not broadcast.
+
+    References
+    ----------
+    Eq. (1) over Eq. (2) of the paper.
 
     Examples
     --------
@@ -652,10 +741,15 @@ def electric_energy(heat_kwh, cop):
     float or numpy.ndarray
         ``Q / COP`` [kWh].
 
+    Raises
+    ------
+    ValueError
+        If the heat is not finite or the COP is not positive and finite.
+
     Examples
     --------
-    >>> electric_energy(10.0, 4.0)
-    2.5
+    >>> electric_energy(9.0, 3.0)
+    3.0
     """
     return scalar_or_array(finite("heat", heat_kwh) / positive("a COP", cop))
 
@@ -675,10 +769,15 @@ def average_cop(heat_kwh, electric_kwh):
     float or numpy.ndarray
         ``Q / E`` [-].
 
+    Raises
+    ------
+    ValueError
+        If the heat is not finite or the electric energy is not positive and finite.
+
     Examples
     --------
-    >>> average_cop(10.0, 2.5)
-    4.0
+    >>> average_cop(9.0, 3.0)
+    3.0
     """
     return scalar_or_array(finite("heat", heat_kwh) / positive("the electric energy", electric_kwh))
 
