@@ -240,6 +240,13 @@ def operator_figures(data: pd.DataFrame, *, part: str, operator: str, replicate:
     (matplotlib.figure.Figure, matplotlib.figure.Figure)
         The boxplots (panels side by side) and the run charts (panels stacked).
 
+    Raises
+    ------
+    ValueError
+        If ``labels`` is empty.
+    KeyError
+        If a column named in ``part``, ``operator``, ``replicate`` or ``labels`` is missing from ``data``.
+
     Examples
     --------
     >>> import matplotlib
