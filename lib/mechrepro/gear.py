@@ -86,6 +86,11 @@ class Material:
     density : float
         Density [kg/m^3].
 
+    Raises
+    ------
+    ValueError
+        If the elastic modulus or the density is not positive and finite, or Poisson's ratio is outside [0, 0.5).
+
     Examples
     --------
     >>> Material(elastic_modulus=206000.0, poisson=0.3, density=7850.0).density
@@ -147,9 +152,9 @@ class SpurGear:
 
     Examples
     --------
-    >>> g = SpurGear(z=34, m=2.5)
+    >>> g = SpurGear(z=26, m=2.0)
     >>> g.pitch_diameter, g.tip_diameter, g.root_diameter
-    (85.0, 90.0, 78.75)
+    (52.0, 56.0, 47.0)
     """
 
     z: int
@@ -273,10 +278,19 @@ class SpurGear:
             trochoid), for the constructed form the radial flank (the value at
             the base circle; its circular fillets are added by :meth:`section_area`).
 
+        Raises
+        ------
+        ValueError
+            If a radius is not finite or lies outside the root and tip circles, or the rack undercuts the gear.
+
+        References
+        ----------
+        ISO 21771 (tooth thickness of an involute gear); the law of gearing for the generated root.
+
         Examples
         --------
-        >>> g = SpurGear(34, 2.5)
-        >>> round(g.tooth_angle(42.5) * 42.5, 6) == round(math.pi * 2.5 / 2, 6)  # half the pitch on the pitch circle
+        >>> g = SpurGear(26, 2.0)
+        >>> round(g.tooth_angle(26.0) * 26.0, 6) == round(math.pi * 2.0 / 2, 6)  # half the pitch on the pitch circle
         True
         """
         r = finite("radius", radius)
@@ -303,9 +317,20 @@ class SpurGear:
         bore_diameter : float
             Diameter of the bore [mm], smaller than the root diameter.
 
+        Returns
+        -------
+        float
+            The area [mm^2].
+
+        Raises
+        ------
+        ValueError
+            If the bore is negative or not smaller than the root diameter, the teeth are pointed below the tip
+            circle, or the rack undercuts the gear.
+
         Examples
         --------
-        >>> g = SpurGear(34, 2.5)
+        >>> g = SpurGear(26, 2.0)
         >>> math.pi * (g.root_diameter / 2) ** 2 < g.section_area() < math.pi * (g.tip_diameter / 2) ** 2
         True
         """
@@ -330,17 +355,55 @@ class SpurGear:
         return math.pi * (ra ** 2 - (bore / 2) ** 2) - spaces
 
     def volume(self, bore_diameter: float = 0.0) -> float:
-        """Volume of a plain disc gear of face width ``width`` with a bore [mm^3]: section area x width."""
+        """Volume of a plain disc gear of face width ``width`` with a bore: section area times width.
+
+        Parameters
+        ----------
+        bore_diameter : float
+            Diameter of the bore [mm], smaller than the root diameter.
+
+        Returns
+        -------
+        float
+            The volume [mm^3].
+
+        Raises
+        ------
+        ValueError
+            For a bore or a geometry :meth:`section_area` rejects.
+
+        Examples
+        --------
+        >>> g = SpurGear(26, 2.0, width=8.0)
+        >>> g.volume(20.0) == 8.0 * g.section_area(20.0)
+        True
+        """
         return self.section_area(bore_diameter) * float(self.width)
 
 
 def dedendum_for_root(gear: SpurGear, root_diameter_mm: float) -> float:
-    """Dedendum coefficient ``h_fP*`` of the rack that cuts ``root_diameter_mm`` [mm] on ``gear``
-    (its shift and allowance kept) [-].
+    """Dedendum coefficient ``h_fP*`` of the rack that cuts a given root diameter on a gear.
+
+    Parameters
+    ----------
+    gear : SpurGear
+        The gear; its profile shift and thickness allowance are kept.
+    root_diameter_mm : float
+        The root diameter to cut ``d_f`` [mm].
+
+    Returns
+    -------
+    float
+        ``h_fP* = (d - d_f) / (2 m) + x_E`` [-] (the inverse of :attr:`SpurGear.root_diameter`).
+
+    Raises
+    ------
+    ValueError
+        If the root diameter is not positive and finite.
 
     Examples
     --------
-    >>> round(dedendum_for_root(SpurGear(34, 2.5), 78.0), 6)
+    >>> round(dedendum_for_root(SpurGear(26, 2.0), 46.4), 6)
     1.4
     """
     df = _number("the root diameter", root_diameter_mm)
@@ -348,13 +411,32 @@ def dedendum_for_root(gear: SpurGear, root_diameter_mm: float) -> float:
 
 
 def allowance_for_root(gear: SpurGear, root_diameter_mm: float) -> float:
-    """Tooth-thickness allowance ``A_sn`` [mm] with which ``gear``'s rack cuts ``root_diameter_mm``
-    [mm] (ISO 21771: ``d_f`` moves by ``A_sn / tan(alpha)``; the shift ``x`` kept).
+    """Tooth-thickness allowance ``A_sn`` with which a gear's rack cuts a given root diameter.
+
+    Parameters
+    ----------
+    gear : SpurGear
+        The gear; its rack (dedendum) and profile shift ``x`` are kept.
+    root_diameter_mm : float
+        The root diameter to cut ``d_f`` [mm].
+
+    Returns
+    -------
+    float
+        ``A_sn`` [mm], negative when the root lies below that of the gear cut without allowance (ISO 21771:
+        ``d_f`` moves by ``A_sn / tan(alpha)``).
+
+    Raises
+    ------
+    ValueError
+        If the root diameter is not positive and finite.
 
     Examples
     --------
-    >>> round(allowance_for_root(SpurGear(34, 2.5), 78.75), 12)
+    >>> round(allowance_for_root(SpurGear(26, 2.0), 47.0), 12)
     0.0
+    >>> round(allowance_for_root(SpurGear(26, 2.0), 46.0) / math.tan(math.radians(20.0)), 12)
+    -1.0
     """
     df = _number("the root diameter", root_diameter_mm)
     return (df - dataclasses.replace(gear, thickness_allowance=0.0).root_diameter) * math.tan(gear.alpha)
@@ -379,8 +461,8 @@ def root_diameter(gear: SpurGear, *, dedendum: float | None = None, thickness_al
 
     Examples
     --------
-    >>> root_diameter(SpurGear(34, 2.5), dedendum=1.4)
-    78.0
+    >>> round(root_diameter(SpurGear(26, 2.0), dedendum=1.4), 9)
+    46.4
     """
     changes = {k: v for k, v in (("dedendum", dedendum), ("thickness_allowance", thickness_allowance)) if v is not None}
     return dataclasses.replace(gear, **changes).root_diameter
@@ -412,10 +494,17 @@ def plain_gear_volume(gear: SpurGear, *, bore_diameter: float, root_diameter_mm:
     float
         The volume [mm^3].
 
+    Raises
+    ------
+    ValueError
+        For an unknown ``via``, or a root diameter, bore or geometry that :class:`SpurGear` rejects.
+
     Examples
     --------
-    >>> g = SpurGear(34, 2.5, width=10.0)
-    >>> plain_gear_volume(g, bore_diameter=25.0) == g.volume(25.0)
+    >>> g = SpurGear(26, 2.0, width=8.0)
+    >>> plain_gear_volume(g, bore_diameter=20.0) == g.volume(20.0)
+    True
+    >>> plain_gear_volume(g, bore_diameter=20.0, root_diameter_mm=46.0) < g.volume(20.0)  # thinner teeth
     True
     """
     changes = {} if fillet is None else {"fillet": float(fillet)}
@@ -432,23 +521,52 @@ def plain_gear_volume(gear: SpurGear, *, bore_diameter: float, root_diameter_mm:
 
 
 def mesh_frequency(z: int, speed_rpm: float) -> float:
-    """Gear mesh (tooth-pass) frequency of a gear of ``z`` teeth at ``speed_rpm``.
+    """Gear mesh (tooth-pass) frequency of a gear of ``z`` teeth at a rotational speed.
+
+    Parameters
+    ----------
+    z : int
+        Number of teeth (at least 5).
+    speed_rpm : float
+        Rotational speed of that gear ``n`` [rpm].
 
     Returns
     -------
     float
-        ``z n / 60`` [Hz].
+        ``f_z = z n / 60`` [Hz], the first harmonic of the paper's spectra (Sec. 3).
+
+    Raises
+    ------
+    ValueError
+        If ``z`` is not an integer of at least 5, or the speed is not positive and finite.
 
     Examples
     --------
-    >>> mesh_frequency(20, 600)
-    200.0
+    >>> mesh_frequency(20, 900)
+    300.0
     """
     return _teeth(z) * _number("the speed", speed_rpm) / 60.0
 
 
 def harmonics(fundamental_hz: float, up_to_hz: float) -> np.ndarray:
-    """The harmonics ``k f`` (k = 1, 2, ...) not above ``up_to_hz`` [Hz].
+    """The harmonics ``k f`` (k = 1, 2, ...) of a fundamental frequency up to a limit.
+
+    Parameters
+    ----------
+    fundamental_hz : float
+        The fundamental ``f`` [Hz].
+    up_to_hz : float
+        The highest frequency kept [Hz].
+
+    Returns
+    -------
+    numpy.ndarray
+        ``f, 2 f, ...`` not above ``up_to_hz`` [Hz] (empty when ``up_to_hz < f``).
+
+    Raises
+    ------
+    ValueError
+        If either frequency is not positive and finite.
 
     Examples
     --------
@@ -461,17 +579,31 @@ def harmonics(fundamental_hz: float, up_to_hz: float) -> np.ndarray:
 
 
 def mate_teeth(z1: int, m: float, centre_distance_mm: float) -> float:
-    """Teeth of the unshifted mate of a ``z1``-tooth gear of module ``m`` [mm] at a centre distance [mm].
+    """Teeth of the unshifted mate of a gear at a given centre distance.
+
+    Parameters
+    ----------
+    z1 : int
+        Teeth of the gear (at least 5).
+    m : float
+        Module [mm].
+    centre_distance_mm : float
+        Centre distance ``a`` [mm].
 
     Returns
     -------
     float
-        ``2 a / m - z1`` (a whole number if the pair is standard).
+        ``2 a / m - z1`` [-] (a whole number if the pair is standard).
+
+    Raises
+    ------
+    ValueError
+        If ``z1`` is not an integer of at least 5, or the module or the centre distance is not positive and finite.
 
     Examples
     --------
-    >>> mate_teeth(34, 2.5, 90.0)
-    38.0
+    >>> mate_teeth(26, 2.0, 50.0)
+    24.0
     """
     return 2 * _number("the centre distance", centre_distance_mm) / _number("the module", m) - _teeth(z1)
 
@@ -484,6 +616,11 @@ class GearPair:
     ----------
     gear, mate : SpurGear
         The two gears, of equal module and pressure angle, without profile shift.
+
+    Raises
+    ------
+    ValueError
+        If the gears differ in module or pressure angle, or one is profile-shifted.
 
     Examples
     --------
@@ -535,7 +672,30 @@ class GearPair:
         return self.end - self.gear.base_pitch, self.start + self.gear.base_pitch
 
     def curvature_radii(self, s: float) -> tuple[float, float]:
-        """Radii of curvature of the two flanks [mm] at ``s`` [mm] from T1 on the line of action."""
+        """Radii of curvature of the two flanks at a point of the line of action.
+
+        Parameters
+        ----------
+        s : float
+            Distance of the contact point from T1 along the line of action [mm], inside T1T2.
+
+        Returns
+        -------
+        (float, float)
+            The radii of the gear's and of the mate's flank [mm]: ``s`` and ``T1T2 - s``.
+
+        Raises
+        ------
+        ValueError
+            If ``s`` is not finite or not strictly between T1 and T2.
+
+        Examples
+        --------
+        >>> pair = GearPair(SpurGear(20, 1.0), SpurGear(20, 1.0))
+        >>> rho1, rho2 = pair.curvature_radii(3.0)
+        >>> rho1, round(rho1 + rho2, 6) == round(pair.line_of_action, 6)
+        (3.0, True)
+        """
         s = float(finite("the position on the line of action", s))
         if not 0 < s < self.line_of_action:
             raise ValueError(f"the position must lie on T1T2 (0 to {self.line_of_action:g} mm), got {s!r}")
@@ -562,6 +722,11 @@ def hertz_line_pressure(normal_force_n: float, width_mm: float, rho1_mm: float, 
     float
         ``sqrt(F E / (2 pi (1 - nu^2) b) (1/rho1 + 1/rho2))`` [MPa].
 
+    Raises
+    ------
+    ValueError
+        If the force, the width or a radius is not positive and finite.
+
     References
     ----------
     Johnson, *Contact Mechanics*, Sec. 4.2 (equal materials: ``E* = E / (2 (1 - nu^2))``).
@@ -580,7 +745,24 @@ def hertz_line_pressure(normal_force_n: float, width_mm: float, rho1_mm: float, 
 
 
 def mass(volume_mm3: float, density_kg_m3: float) -> float:
-    """Mass [kg] of ``volume_mm3`` [mm^3] at ``density_kg_m3`` [kg/m^3].
+    """Mass of a volume of material at a density.
+
+    Parameters
+    ----------
+    volume_mm3 : float
+        Volume [mm^3].
+    density_kg_m3 : float
+        Density [kg/m^3].
+
+    Returns
+    -------
+    float
+        Mass [kg].
+
+    Raises
+    ------
+    ValueError
+        If the volume or the density is not positive and finite.
 
     Examples
     --------
@@ -591,7 +773,24 @@ def mass(volume_mm3: float, density_kg_m3: float) -> float:
 
 
 def density(mass_kg: float, volume_mm3: float) -> float:
-    """Density [kg/m^3] of ``mass_kg`` [kg] in ``volume_mm3`` [mm^3].
+    """Density of a mass in a volume (the inverse of :func:`mass`).
+
+    Parameters
+    ----------
+    mass_kg : float
+        Mass [kg].
+    volume_mm3 : float
+        Volume [mm^3].
+
+    Returns
+    -------
+    float
+        Density [kg/m^3].
+
+    Raises
+    ------
+    ValueError
+        If the mass or the volume is not positive and finite.
 
     Examples
     --------
@@ -620,6 +819,11 @@ def mesh_stiffness(t, mesh_period_s: float, contact_ratio: float, k_single: floa
     numpy.ndarray
         ``k_double`` during the double-contact share ``contact_ratio - 1`` of each
         period (at its start), ``k_single`` otherwise.
+
+    Raises
+    ------
+    ValueError
+        If the contact ratio is not between 1 and 2, a time is not finite, or the period is not positive.
 
     Examples
     --------
@@ -669,9 +873,15 @@ class MeshModel:
     fluctuation_band : float
         Bandwidth of that fluctuation [Hz].
 
+    Raises
+    ------
+    ValueError
+        Naming the first parameter out of range: one that must be positive or non-negative, a contact ratio
+        outside (1, 2), or a stiffness variation outside [0, 1).
+
     Examples
     --------
-    >>> MeshModel(mesh_frequency=175.0, contact_ratio=1.7).stiffness
+    >>> MeshModel(mesh_frequency=150.0, contact_ratio=1.7).stiffness
     300000000.0
     """
 
@@ -706,7 +916,7 @@ class MeshModel:
 class MeshResponse:
     """Result of :func:`simulate_mesh`.
 
-    Attributes
+    Parameters
     ----------
     t : numpy.ndarray
         Time [s], from 0 at ``fs``.
@@ -724,7 +934,19 @@ class MeshResponse:
     fs: float
 
     def to_frame(self):
-        """The signals as a pandas DataFrame indexed by time [s]."""
+        """The signals as a pandas DataFrame indexed by time [s].
+
+        Returns
+        -------
+        pandas.DataFrame
+            Columns ``acceleration [m/s2]`` and ``mesh force [N]``, index ``t [s]``.
+
+        Examples
+        --------
+        >>> r = MeshResponse(np.array([0.0, 0.5]), np.array([1.0, -1.0]), np.array([10.0, 12.0]), 2.0)
+        >>> r.to_frame().loc[0.5, "mesh force [N]"]
+        np.float64(12.0)
+        """
         import pandas as pd
 
         return pd.DataFrame({"acceleration [m/s2]": self.acceleration, "mesh force [N]": self.mesh_force},
@@ -795,10 +1017,17 @@ def simulate_mesh(model: MeshModel, *, t_end: float = 0.2, fs: float = 25600.0, 
     Returns
     -------
     MeshResponse
+        The record of ``t_end`` seconds at ``fs``: housing acceleration [m/s^2] and mesh force [N].
+
+    Raises
+    ------
+    ValueError
+        If ``fs`` or ``t_end`` is not positive, ``oversample`` is not a positive integer, or ``settle_periods``
+        is not a non-negative integer.
 
     Examples
     --------
-    >>> r = simulate_mesh(MeshModel(mesh_frequency=175.0, contact_ratio=1.7), t_end=0.05, fs=12800.0)
+    >>> r = simulate_mesh(MeshModel(mesh_frequency=150.0, contact_ratio=1.7), t_end=0.05, fs=12800.0)
     >>> r.t.size, bool(abs(r.mesh_force.mean() - 1500.0) < 30.0)
     (640, True)
     """
@@ -862,12 +1091,31 @@ def simulate_mesh(model: MeshModel, *, t_end: float = 0.2, fs: float = 25600.0, 
 
 
 def scale_body(model: MeshModel, *, stiffness: float = 1.0, damping: float = 1.0) -> MeshModel:
-    """The model of another gear body: mesh stiffness times ``stiffness``, mesh and path damping
-    ratios both times ``damping`` [-] (a copy by ``dataclasses.replace``).
+    """The model of another gear body: the mesh stiffness and the damping ratios scaled.
+
+    Parameters
+    ----------
+    model : MeshModel
+        The reference pair.
+    stiffness : float
+        Factor on the mean mesh stiffness [-].
+    damping : float
+        Factor on both the mesh and the path (housing) damping ratio [-].
+
+    Returns
+    -------
+    MeshModel
+        A copy (``dataclasses.replace``) with the scaled parameters.
+
+    Raises
+    ------
+    ValueError
+        If a factor is not positive and finite, or a scaled parameter leaves the range :class:`MeshModel`
+        accepts.
 
     Examples
     --------
-    >>> scale_body(MeshModel(mesh_frequency=175.0, contact_ratio=1.7), damping=2.0).housing_damping
+    >>> scale_body(MeshModel(mesh_frequency=150.0, contact_ratio=1.7), damping=2.0).housing_damping
     0.06
     """
     return dataclasses.replace(model, stiffness=model.stiffness * _number("the stiffness factor", stiffness),
@@ -902,9 +1150,15 @@ def peak_ratio_map(model: MeshModel, stiffness_factors, damping_factors, *, band
     numpy.ndarray
         Ratios, one row per damping factor, one column per stiffness factor [-].
 
+    Raises
+    ------
+    ValueError
+        If a factor is not finite, or a run's input fails the checks of :func:`simulate_mesh` or
+        :func:`scale_body`.
+
     Examples
     --------
-    >>> m = MeshModel(mesh_frequency=175.0, contact_ratio=1.7)
+    >>> m = MeshModel(mesh_frequency=150.0, contact_ratio=1.7)
     >>> peak_ratio_map(m, [1.0], [1.0, 3.0], band=(90.0, 6000.0), t_end=0.1, fs=12800.0).round(2).tolist()[0]
     [1.0]
     """
@@ -964,7 +1218,7 @@ def damping_for_peak_ratio(model: MeshModel, ratio: float, *, band: tuple[float,
 class PairComparison:
     """Result of :func:`compare_pairs`: per case, the spectrum, the spectrogram and a summary row.
 
-    Attributes
+    Parameters
     ----------
     rows : tuple of dict
         One summary row per case (see :meth:`summary`).
@@ -982,8 +1236,14 @@ class PairComparison:
     threshold: float
 
     def summary(self):
-        """One row per case: largest peak [g], its frequency [Hz] and harmonic, the peak relative
-        to the first case, and the time presence of that harmonic [-]."""
+        """The summary rows as a table, one row per case.
+
+        Returns
+        -------
+        pandas.DataFrame
+            Indexed by case: largest peak [g], its frequency [Hz] and harmonic, the peak relative to the first
+            case [-], and the time presence of that harmonic [-].
+        """
         import pandas as pd
 
         return pd.DataFrame(list(self.rows)).set_index("case")
@@ -1022,6 +1282,26 @@ def compare_pairs(cases: dict, *, fundamental: float, band: tuple[float, float],
     Returns
     -------
     PairComparison
+        Per case the amplitude spectrum, the spectrogram and a summary row; the common presence threshold.
+
+    Raises
+    ------
+    ValueError
+        If ``cases`` is empty, the segment is not positive, or a run's input fails the checks of
+        :func:`simulate_mesh`.
+
+    References
+    ----------
+    Eqs. (1)-(2) (Fourier transform and DFT, the spectra) and Eq. (3) (STFT, the spectrograms) of the
+    lattice-gear paper, SV-JME 64 (2018) 10.
+
+    Examples
+    --------
+    >>> base = MeshModel(mesh_frequency=150.0, contact_ratio=1.7)
+    >>> cmp = compare_pairs({"solid": base, "damped": scale_body(base, damping=3.0)}, fundamental=150.0,
+    ...                     band=(90.0, 6000.0), t_end=0.1, fs=12800.0)
+    >>> float(cmp.summary().loc["solid", "relative to the first"])
+    1.0
     """
     if not cases:
         raise ValueError("give at least one case")
