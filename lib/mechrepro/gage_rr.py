@@ -120,6 +120,11 @@ def classify_grr(pct_study_variation: float) -> str:
         ``'acceptable'`` below 10 %, ``'marginal'`` from 10 % to 30 %
         inclusive, ``'unacceptable'`` above 30 % ([AIAG]; Table 1 of the paper).
 
+    Raises
+    ------
+    ValueError
+        If the % R&R is negative or not finite.
+
     Examples
     --------
     >>> classify_grr(25.0), classify_grr(60.0), classify_grr(9.9)
@@ -149,16 +154,21 @@ def number_of_distinct_categories(sd_part: float, sd_grr: float, factor: float =
     Returns
     -------
     int
+        The number of distinct categories [-] (Eq. (4) of the spot-weld paper).
 
     Raises
     ------
     ValueError
         For an ideal gage (``sd_grr == 0``: ndc is then unbounded) or a negative ``sd_part``.
 
+    References
+    ----------
+    Eq. (4) of the spot-weld paper; [AIAG].
+
     Examples
     --------
-    >>> number_of_distinct_categories(1334.38, 418.26)
-    4
+    >>> number_of_distinct_categories(5.0, 1.0)
+    7
     """
     if not sd_grr > 0:
         raise ValueError("ndc is undefined for a measurement system with zero variation (sd_grr = 0)")
@@ -319,12 +329,27 @@ class GageRRSummary:
 
     Printing it gives text; in a notebook it renders as HTML tables.
 
-    Attributes
+    Parameters
     ----------
     title : str
+        The heading (design and size of the study).
     tables : tuple of (str, pandas.DataFrame)
         Caption and table of formatted cells (strings; ``–`` for an empty cell).
     notes : tuple of str
+        Lines printed below the tables (ndc, AIAG class).
+
+    Examples
+    --------
+    >>> import pandas as pd
+    >>> summary = GageRRSummary("Study", (("Table", pd.DataFrame({"SS": ["1.5"]}, index=["Part"])),), ("a note",))
+    >>> print(summary.as_text())
+    Study
+    <BLANKLINE>
+    Table
+           SS
+    Part  1.5
+    <BLANKLINE>
+    a note
     """
 
     title: str
@@ -332,14 +357,27 @@ class GageRRSummary:
     notes: tuple
 
     def as_text(self) -> str:
-        """The summary as plain text."""
+        """The summary as plain text.
+
+        Returns
+        -------
+        str
+            The title, each caption with its table, and the notes, separated by blank lines.
+        """
         parts = [self.title]
         for caption, table in self.tables:
             parts += ["", caption, table.to_string()]
         return "\n".join([*parts, "", *self.notes])
 
     def as_html(self) -> str:
-        """The summary as HTML (one table per block, notes as a paragraph)."""
+        """The summary as HTML (one table per block, notes as a paragraph).
+
+        Returns
+        -------
+        str
+            HTML: the title in bold, one ``<table class="gage-rr">`` per table, the notes as a paragraph
+            (all text escaped).
+        """
         blocks = [f"<p><strong>{html.escape(self.title)}</strong></p>"]
         for caption, table in self.tables:
             styled = (table.style.format(escape="html").set_caption(html.escape(caption))
@@ -359,21 +397,30 @@ class GageRRSummary:
 
 def _component_property(source: str, column: str, doc: str) -> property:
     """A read-only float property of :class:`GageRRResult`: row ``source``, column ``column`` of its components."""
-    return property(lambda self: self._component(source, column), doc=doc)
+    def get(self):
+        return self._component(source, column)
+
+    get.__doc__ = doc
+    return property(get, doc=doc)
 
 
 def _test_property(source: str, column: str, doc: str) -> property:
     """A read-only float property of :class:`GageRRResult`: column ``column`` of the ANOVA row of ``source``."""
-    return property(lambda self: self._test(source, column), doc=doc)
+    def get(self):
+        return self._test(source, column)
+
+    get.__doc__ = doc
+    return property(get, doc=doc)
 
 
 @dataclass(frozen=True, eq=False)
 class GageRRResult:
     """Result of a gage R&R study.
 
-    Every number is an attribute (below) or a key of :meth:`statistics`.
+    Every number is an attribute (below) or a key of :meth:`statistics`. It is made by
+    :func:`nested_gage_rr`, :func:`crossed_gage_rr` and their ``_array`` forms, not by hand.
 
-    Attributes
+    Parameters
     ----------
     design : str
         ``'nested'`` or ``'crossed'``.
@@ -401,7 +448,7 @@ class GageRRResult:
     alpha_interaction : float or None
         For a crossed study, the level of that rule.
     measurements : numpy.ndarray
-        The balanced data, shape ``(operators, parts, replicates)``.
+        The balanced data, shape ``(operators, parts, replicates)`` (unit of the response).
     index : numpy.ndarray or None
         The row label of each measurement in the input DataFrame (same shape).
     labels : dict
@@ -500,6 +547,12 @@ class GageRRResult:
         ``study_var``, ``pct_study_var``, ``pct_tolerance``), ``ndc_raw`` and
         ``ndc``.
 
+        Returns
+        -------
+        pandas.Series
+            The numbers by key (units of the response, its square for sums of squares, mean squares and
+            variances, % for the percentages, - for DF, F, p and ndc).
+
         Examples
         --------
         >>> import numpy as np
@@ -513,8 +566,7 @@ class GageRRResult:
         return pd.Series(flat)
 
     def rounding_bounds(self, half_unit) -> pd.Series:
-        """Worst-case first-order change of every statistic when each measurement
-        is known only to ``± half_unit``.
+        """Worst-case first-order change of every statistic when each measurement is known only to ``± half_unit``.
 
         For a table printed rounded (or a gage of finite resolution), a
         statistic recomputed from the rounded values can differ from the one
@@ -590,8 +642,14 @@ class GageRRResult:
 
     # ---- presentation
     def summary(self) -> GageRRSummary:
-        """The study as formatted tables: ANOVA (both tables of a crossed study),
-        variance components, ndc and AIAG class.
+        """The study as formatted tables: ANOVA, variance components, ndc and AIAG class.
+
+        A crossed study whose interaction was removed shows both ANOVA tables.
+
+        Returns
+        -------
+        GageRRSummary
+            Printable as text; rendered as HTML in a notebook.
 
         Examples
         --------
@@ -644,6 +702,11 @@ def significance(results: Mapping[str, GageRRResult], *, alpha: float) -> dict[s
         (p >= alpha: the null hypothesis is not rejected) for the tests
         ``operator`` and ``part`` (and ``interaction`` in a crossed study):
         one output per statement, for :func:`mechrepro.sweep.sweep` over ``alpha``.
+
+    Raises
+    ------
+    ValueError
+        If ``alpha`` is not strictly between 0 and 1.
 
     Examples
     --------
@@ -814,15 +877,16 @@ def nested_gage_rr_array(y, *, k: float = 6.0, tolerance: float | None = None,
         Measurements, any unit; every output is in that unit (variances in
         its square). Part ``i`` of operator ``j`` is its own specimen.
     k : float
-        Study-variation multiplier (6 standard deviations by default).
+        Study-variation multiplier [-] (6 standard deviations by default).
     tolerance : float, optional
         USL - LSL (unit of ``y``), for the ``%Tolerance`` column.
     ndc_factor : float
-        Factor of the number of distinct categories (1.41).
+        Factor of the number of distinct categories [-] (1.41, Eq. (4)).
 
     Returns
     -------
     GageRRResult
+        The ANOVA table, the variance components and ndc.
 
     Raises
     ------
@@ -866,8 +930,12 @@ def nested_gage_rr(data: pd.DataFrame, *, part: str = "part", operator: str = "o
         One row per measurement.
     part, operator, response : str
         Column names. The response may have any unit.
-    k, tolerance, ndc_factor
-        See :func:`nested_gage_rr_array`.
+    k : float
+        Study-variation multiplier [-] (see :func:`nested_gage_rr_array`).
+    tolerance : float, optional
+        USL - LSL (unit of the response), for the ``%Tolerance`` column.
+    ndc_factor : float
+        Factor of the number of distinct categories [-] (1.41, Eq. (4)).
 
     Returns
     -------
@@ -880,7 +948,14 @@ def nested_gage_rr(data: pd.DataFrame, *, part: str = "part", operator: str = "o
         Naming the offending part, operator or row: a missing column, a
         non-numeric or missing value, a part measured by two operators, an
         unbalanced design, unequal or fewer than two replicates
-        (``part 'P7' has 2 replicates, expected 3``).
+        (``part 'P7' has 2 replicates, expected 3``); or an option
+        :func:`nested_gage_rr_array` rejects.
+    TypeError
+        If ``data`` is not a DataFrame.
+
+    References
+    ----------
+    Eq. (2) and Table 2 of the spot-weld paper.
 
     Examples
     --------
@@ -927,12 +1002,23 @@ def crossed_gage_rr_array(y, *, alpha_interaction: float | None = 0.05, k: float
     alpha_interaction : float or None
         The interaction is removed when its p-value is >= this level (0.05
         by default); ``None`` always keeps it, 0 always removes it.
-    k, tolerance, ndc_factor
-        See :func:`nested_gage_rr_array`.
+    k : float
+        Study-variation multiplier [-] (6 standard deviations by default).
+    tolerance : float, optional
+        USL - LSL (unit of ``y``), for the ``%Tolerance`` column.
+    ndc_factor : float
+        Factor of the number of distinct categories [-] (1.41, Eq. (4)).
 
     Returns
     -------
     GageRRResult
+        The ANOVA tables (with and, if removed, without interaction), variance components and ndc.
+
+    Raises
+    ------
+    ValueError
+        For another shape, fewer than 2 operators, parts or replicates, non-finite values, an
+        ``alpha_interaction`` outside [0, 1], non-positive options, or a gage with no variation.
 
     References
     ----------
@@ -975,19 +1061,33 @@ def crossed_gage_rr(data: pd.DataFrame, *, part: str = "part", operator: str = "
         One row per measurement.
     part, operator, response : str
         Column names. The response may have any unit.
-    alpha_interaction, k, tolerance, ndc_factor
-        See :func:`crossed_gage_rr_array`.
+    alpha_interaction : float or None
+        Level at which the interaction is removed (see :func:`crossed_gage_rr_array`).
+    k : float
+        Study-variation multiplier [-] (6 standard deviations by default).
+    tolerance : float, optional
+        USL - LSL (unit of the response), for the ``%Tolerance`` column.
+    ndc_factor : float
+        Factor of the number of distinct categories [-] (1.41, Eq. (4)).
 
     Returns
     -------
     GageRRResult
+        With :attr:`~GageRRResult.index` holding the row label of each measurement.
 
     Raises
     ------
     ValueError
         Naming the offending part, operator or row: a missing column, a
         non-numeric or missing value, a part not measured by some operator,
-        unequal replicate counts, fewer than two replicates.
+        unequal replicate counts, fewer than two replicates; or an option
+        :func:`crossed_gage_rr_array` rejects.
+    TypeError
+        If ``data`` is not a DataFrame.
+
+    References
+    ----------
+    Eq. (1) of the spot-weld paper.
 
     Examples
     --------
@@ -1179,6 +1279,16 @@ def all_rejected(pvalues: Mapping[str, pd.Series], *, reading: str, alpha: float
     alpha : float
         Significance level, 0 < alpha < 1.
 
+    Returns
+    -------
+    bool
+        True when every p-value of ``pvalues[reading]`` is below ``alpha``.
+
+    Raises
+    ------
+    ValueError
+        If ``alpha`` is not strictly between 0 and 1, or ``reading`` is not a key of ``pvalues``.
+
     Examples
     --------
     >>> all_rejected({"a": [0.001, 0.02], "b": [0.3]}, reading="a", alpha=0.05)
@@ -1221,6 +1331,14 @@ def spread_comparison(data: pd.DataFrame, *, part: str, operator: str, response:
         response; for within-part deviations pooled with the parts' degrees of
         freedom); ``p``: the two-sided p-value of the test [-].
 
+    Raises
+    ------
+    ValueError
+        For an unknown ``spread``, bad data (as :func:`nested_gage_rr`), unequal replicate counts (within-part
+        deviations), or fewer than two operators.
+    TypeError
+        If ``data`` is not a DataFrame.
+
     Examples
     --------
     >>> import pandas as pd
@@ -1254,6 +1372,27 @@ def more_homogeneous(comparisons: Mapping[str, dict], *, spread: str, alpha: flo
     A predicate for :func:`mechrepro.sweep.sweep` over ``alpha`` and the
     readings of :func:`spread_comparison` (computed once, keyed by reading).
 
+    Parameters
+    ----------
+    comparisons : mapping of str to dict
+        Reading -> result of :func:`spread_comparison` (``sd``: a Series by operator, ``p``: the test's p-value).
+    spread : str
+        The reading used, a key of ``comparisons``.
+    alpha : float
+        Significance level, 0 < alpha < 1.
+    operator : hashable
+        The operator said to be more homogeneous, a label of ``sd``.
+
+    Returns
+    -------
+    bool
+        True when ``operator`` has the smallest standard deviation and ``p < alpha``.
+
+    Raises
+    ------
+    ValueError
+        If ``alpha`` is not strictly between 0 and 1, or the reading or the operator is unknown.
+
     Examples
     --------
     >>> import pandas as pd
@@ -1276,7 +1415,7 @@ def more_homogeneous(comparisons: Mapping[str, dict], *, spread: str, alpha: flo
 class OperatorComparison:
     """The tests of :func:`compare_operators`, by response and reading.
 
-    Attributes
+    Parameters
     ----------
     means : dict
         ``means[response][reading]``: the p-values of :func:`mean_difference_pvalues`
@@ -1290,7 +1429,14 @@ class OperatorComparison:
     spreads: dict
 
     def spread_frame(self) -> pd.DataFrame:
-        """One row per (response, spread reading): each operator's SD and the test's p-value."""
+        """One row per (response, spread reading): each operator's SD and the test's p-value.
+
+        Returns
+        -------
+        pandas.DataFrame
+            Indexed by ``(response, spread)``; columns ``SD, <operator column> <operator>`` (unit of the
+            response) and ``p`` [-].
+        """
         rows = {(y, s): {**{f"SD, {c['sd'].index.name} {op}": v for op, v in c["sd"].items()}, "p": c["p"]}
                 for y, by in self.spreads.items() for s, c in by.items()}
         return pd.DataFrame(rows).T.rename_axis(["response", "spread"])
@@ -1316,6 +1462,13 @@ def compare_operators(data: pd.DataFrame, *, part: str, operator: str, responses
     Returns
     -------
     OperatorComparison
+        The p-values of the mean tests and the spreads with their tests, by response and reading.
+
+    Raises
+    ------
+    ValueError
+        If no response is named, or the data fail the checks of :func:`mean_difference_pvalues` or
+        :func:`spread_comparison`.
 
     Examples
     --------
@@ -1356,6 +1509,11 @@ def iqr_outliers(values, whis: float = 1.5) -> np.ndarray:
         True beyond ``whis`` interquartile ranges from the quartiles
         (quartiles by linear interpolation, as matplotlib's boxplot draws them).
 
+    Raises
+    ------
+    ValueError
+        If there are no values, a value is not finite, or ``whis`` is not positive.
+
     Examples
     --------
     >>> iqr_outliers([1, 2, 3, 4, 5, 100]).tolist()
@@ -1376,9 +1534,9 @@ def iqr_outliers(values, whis: float = 1.5) -> np.ndarray:
 
 @dataclass(frozen=True, eq=False)
 class RangeChart:
-    """A range (R) chart: subgroup ranges and the 3-sigma limits.
+    """A range (R) chart: subgroup ranges and the 3-sigma limits (made by :func:`range_chart`).
 
-    Attributes
+    Parameters
     ----------
     ranges : pandas.Series
         Range (max - min) of each subgroup, indexed by subgroup (unit of the
@@ -1386,7 +1544,7 @@ class RangeChart:
     n : int
         Subgroup size.
     rbar, lcl, ucl : float
-        Mean range, lower and upper control limits (``D3 * rbar``, ``D4 * rbar``).
+        Mean range, lower and upper control limits (``D3 * rbar``, ``D4 * rbar``), unit of the response.
     values : pandas.DataFrame
         The subgroup columns and the response ``y`` of every measurement,
         indexed by the row labels of the input.
@@ -1408,13 +1566,19 @@ class RangeChart:
     def describe_out_of_control(self) -> str:
         """The out-of-control subgroups in words, grouped by the first subgroup level.
 
+        Returns
+        -------
+        str
+            ``"<first> <level> <last>s <labels>"`` per level of the first subgroup column, joined by ``"; "``,
+            or ``"none"``.
+
         Examples
         --------
         >>> import pandas as pd
         >>> data = pd.DataFrame({"machine": [1] * 9 + [2] * 9, "part": [1, 1, 1, 2, 2, 2, 3, 3, 3] * 2,
-        ...                      "y": [0, 9, 0, 0, 9, 0, 0, 0, 0] + [0, 0.5, 0] * 3})
+        ...                      "y": [0, 0.5, 0] * 3 + [0, 0, 0, 0, 9, 0, 0, 9, 0]})
         >>> range_chart(data, subgroup=["machine", "part"], response="y").describe_out_of_control()
-        'machine 1 parts 1, 2'
+        'machine 2 parts 2, 3'
         """
         out = self.out_of_control
         if out.empty:
@@ -1447,6 +1611,11 @@ class RangeChart:
         -------
         pandas.Series
             ``rbar``, ``lcl``, ``ucl`` (unit of the response).
+
+        Raises
+        ------
+        ValueError
+            For a negative or non-finite half unit, or a Series missing a row of the chart.
 
         Examples
         --------
@@ -1491,10 +1660,15 @@ def range_chart_limits(rbar: float, n: int) -> tuple[float, float]:
     (float, float)
         ``(LCL, UCL) = (D3 * rbar, D4 * rbar)`` ([SQC]).
 
+    Raises
+    ------
+    ValueError
+        For a subgroup size outside 2..10 or a negative mean range.
+
     Examples
     --------
-    >>> range_chart_limits(0.68, 3)
-    (0.0, 1.75032)
+    >>> range_chart_limits(0.5, 3)
+    (0.0, 1.287)
     """
     if n not in RANGE_CHART_CONSTANTS:
         raise ValueError(f"subgroup size {n} outside the tabulated 2..10")
@@ -1522,6 +1696,7 @@ def range_chart(data: pd.DataFrame, *, subgroup: list[str] | str, response: str)
     Returns
     -------
     RangeChart
+        The subgroup ranges, the mean range and the control limits.
 
     Raises
     ------
