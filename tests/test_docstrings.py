@@ -46,14 +46,6 @@ PENDING = {
     "mechrepro.air_engine.robustness",  # 26 gaps
     "mechrepro.air_engine.study",  # 14 gaps
     "mechrepro.air_engine.unprinted",  # 3 gaps
-    # paper 05's figures
-    "mechrepro.gage_plots",  # 1 gap
-    # paper 05 (gage R&R)
-    "mechrepro.gage_rr",  # 51 gaps
-    # paper 04 (lattice gears)
-    "mechrepro.gear",  # 47 gaps
-    # paper 02 (collector heat pump)
-    "mechrepro.heat_pump",  # 14 gaps
     # paper 03 (Hilbert-Huang transform)
     "mechrepro.hht",  # 21 gaps
     # paper 01 (hydraulic force control)
@@ -65,8 +57,6 @@ PENDING = {
     "mechrepro.hydraulics.stiffness",  # 20 gaps
     "mechrepro.hydraulics.system",  # 8 gaps
     "mechrepro.hydraulics.valve",  # 9 gaps
-    # paper 07 (incremental sheet forming)
-    "mechrepro.isf",  # 7 gaps
     # QFT toolbox (paper 01), apart from qft.examples
     "mechrepro.qft.bounds",  # 43 gaps
     "mechrepro.qft.controllers",  # 5 gaps
@@ -77,14 +67,9 @@ PENDING = {
     "mechrepro.qft.verification",  # 5 gaps
     # paper 03 (rotor model)
     "mechrepro.rotor",  # 29 gaps
-    # step inputs and step-response measures (signal.spectra is done)
-    "mechrepro.signal.steps",  # 6 gaps
     # sweep: its classes and functions are done; one_at_a_time (appended at the end of the file by another helper,
     # merged on main; the end of the file was left alone) lacks a Raises section
     "mechrepro.sweep",  # 1 gap
-    # paper 07's tool paths, apart from toolpath.gcode
-    "mechrepro.toolpath.frustum",  # 2 gaps
-    "mechrepro.toolpath.writers",  # 7 gaps
 }
 
 VALIDATION_CHECKS = {"finite", "nonnegative", "positive", "check_fields"}
