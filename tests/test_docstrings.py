@@ -36,16 +36,8 @@ import pytest
 # modules are documented; a module that passes must leave it (test_pending_modules_still_have_gaps).
 # The counts are the gaps found when the allowlist was written (`python tests/test_docstrings.py <module>`
 # lists them); the machinery (book.*), validation, doe, signal.spectra, qft.examples and toolpath.gcode are
-# done and checked, and so is sweep apart from the function appended at its end.
+# done and checked, and so are sweep, the air engine, gage R&R, gear, heat pump, ISF and the tool-path writers.
 PENDING = {
-    # paper 05's figures
-    "mechrepro.gage_plots",  # 1 gap
-    # paper 05 (gage R&R)
-    "mechrepro.gage_rr",  # 51 gaps
-    # paper 04 (lattice gears)
-    "mechrepro.gear",  # 47 gaps
-    # paper 02 (collector heat pump)
-    "mechrepro.heat_pump",  # 14 gaps
     # paper 03 (Hilbert-Huang transform)
     "mechrepro.hht",  # 21 gaps
     # paper 01 (hydraulic force control)
@@ -57,8 +49,6 @@ PENDING = {
     "mechrepro.hydraulics.stiffness",  # 20 gaps
     "mechrepro.hydraulics.system",  # 8 gaps
     "mechrepro.hydraulics.valve",  # 9 gaps
-    # paper 07 (incremental sheet forming)
-    "mechrepro.isf",  # 7 gaps
     # QFT toolbox (paper 01), apart from qft.examples
     "mechrepro.qft.bounds",  # 43 gaps
     "mechrepro.qft.controllers",  # 5 gaps
@@ -69,11 +59,6 @@ PENDING = {
     "mechrepro.qft.verification",  # 5 gaps
     # paper 03 (rotor model)
     "mechrepro.rotor",  # 29 gaps
-    # step inputs and step-response measures (signal.spectra is done)
-    "mechrepro.signal.steps",  # 6 gaps
-    # paper 07's tool paths, apart from toolpath.gcode
-    "mechrepro.toolpath.frustum",  # 2 gaps
-    "mechrepro.toolpath.writers",  # 7 gaps
 }
 
 VALIDATION_CHECKS = {"finite", "nonnegative", "positive", "check_fields"}
