@@ -30,6 +30,22 @@ def test_step_and_filtered_step_inputs():
         sg.step_input([0.0, np.nan])
 
 
+def test_scalar_inputs_equal_the_array_evaluation_and_are_still_checked():
+    """A scalar time (as an ODE solver passes it) takes a fast path: the same values, bit for bit."""
+    t = np.concatenate([np.linspace(2.9, 3.5, 601), [3.0, np.nextafter(3.0, 0.0)]])
+    for f, kw in ((sg.step_input, dict(t0=3.0, amplitude=4e3)),
+                  (sg.filtered_step_input, dict(t0=3.0, amplitude=5e-3, tau=0.05))):
+        scalar = [f(float(x), **kw) for x in t] + [f(np.float64(x), **kw) for x in t]
+        assert all(type(v) is float for v in scalar)
+        assert scalar == f(t, **kw).tolist() * 2
+    assert sg.step_input(1, t0=1, amplitude=2) == 2.0
+    for bad in (dict(t=math.nan), dict(t=1.0, t0=math.inf), dict(t=1.0, amplitude=math.nan)):
+        with pytest.raises(ValueError, match="must be finite"):
+            sg.step_input(**bad)
+    with pytest.raises(ValueError, match="tau"):
+        sg.filtered_step_input(1.0, tau=-1.0)
+
+
 def test_step_metrics_matches_control_step_info():
     sys2 = control.tf([4.0], [1.0, 1.2, 4.0])
     t = np.linspace(0, 15, 15001)

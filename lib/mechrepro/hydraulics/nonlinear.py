@@ -286,22 +286,22 @@ def simulate(system: HydraulicSystem, t_end: float, *, t_start: float = 0.0, ref
         s = (pr - p_min) / p_band
         return dpdt * s * s * (3.0 - 2.0 * s)
 
-    def command(t, y):
-        """Saturated U_C, unsaturated value and controller error at (t, y)."""
+    def command(t, y, r, xl):
+        """Saturated U_C, unsaturated value and controller error at (t, y), given F_ref(t) and x_L(t)."""
         if ctrl is None:
             u = float(u_cmd(t))
             return min(max(u, -u_max), u_max), u, 0.0
-        r = float(f_ref(t))
         if pre is not None:
             r = float(pre[2] @ y[6 + nc:] + pre[3] * r)
-        e = r - k_s * (y[4] - float(x_l(t)))
+        e = r - k_s * (y[4] - xl)
         u = float(ctrl[2] @ y[6:6 + nc] + ctrl[3] * e)
         return min(max(u, -u_max), u_max), u, e
 
     def rhs(t, y):
         u_sp, du, pa, pb, x, v = y[0], y[1], y[2], y[3], y[4], y[5]
         dy = np.empty_like(y)
-        uc, u_raw, e = command(t, y)
+        r, xl = float(f_ref(t)), float(x_l(t))  # each input once per call
+        uc, u_raw, e = command(t, y, r, xl)
         dy[0] = du
         dy[1] = w2 * (uc - u_sp) - zw * du
         q_a, q_b = _valve_flows_scalar(u_sp, pa, pb, p_s, p_t, k_vp, k_vinp, u_n)
@@ -309,7 +309,7 @@ def simulate(system: HydraulicSystem, t_end: float, *, t_start: float = 0.0, ref
         vb = max(v0 - a * x, v_floor)
         dy[2] = floor(pa, beta / va * (q_a - a * v))
         dy[3] = floor(pb, beta / vb * (a * v - q_b))
-        f_e = k_s * (x - float(x_l(t)))
+        f_e = k_s * (x - xl)
         f_fr = f_v * v + (f_c * math.tanh(v / v_c) if f_c > 0 else 0.0)
         dy[4] = v
         dy[5] = (a * (pa - pb) - f_fr - f_e) / m
@@ -319,7 +319,7 @@ def simulate(system: HydraulicSystem, t_end: float, *, t_start: float = 0.0, ref
                 dxc = np.zeros(nc)
             dy[6:6 + nc] = dxc
         if pre is not None:
-            dy[6 + nc:] = pre[0] @ y[6 + nc:] + pre[1] * float(f_ref(t))
+            dy[6 + nc:] = pre[0] @ y[6 + nc:] + pre[1] * r
         return dy
 
     if atol is None:
@@ -333,7 +333,7 @@ def simulate(system: HydraulicSystem, t_end: float, *, t_start: float = 0.0, ref
     Y, t = sol.y, sol.t
     xl = np.array([float(x_l(ti)) for ti in t])
     fref = np.array([float(f_ref(ti)) for ti in t])
-    uc = np.array([command(ti, Y[:, i])[0] for i, ti in enumerate(t)])
+    uc = np.array([command(ti, Y[:, i], fref[i], xl[i])[0] for i, ti in enumerate(t)])
     return SimulationResult(t=t, F_e=k_s * (Y[4] - xl), F_H=a * (Y[2] - Y[3]), p_A=Y[2].copy(), p_B=Y[3].copy(),
                             U_C=uc, U_sp=Y[0].copy(), x_p=Y[4].copy(), v_p=Y[5].copy(), x_L=xl, F_ref=fref,
                             states=Y, nfev=int(sol.nfev), success=bool(sol.success), message=str(sol.message))

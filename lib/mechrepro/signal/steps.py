@@ -19,6 +19,8 @@ are :func:`control.frequency_response` and :func:`control.step_response`.
 
 from __future__ import annotations
 
+import math
+
 import control
 import numpy as np
 
@@ -34,6 +36,11 @@ __all__ = [
     "step_responses_agree",
     "within_threshold",
 ]
+
+
+def _finite_scalars(*values) -> bool:
+    """True if every value is a finite Python (or numpy) float or int, not a bool: the scalar fast path."""
+    return all(isinstance(v, (float, int)) and not isinstance(v, bool) and math.isfinite(v) for v in values)
 
 
 def step_input(t, *, t0: float = 0.0, amplitude: float = 1.0):
@@ -58,6 +65,8 @@ def step_input(t, *, t0: float = 0.0, amplitude: float = 1.0):
     >>> step_input([0.0, 2.0], t0=1.0, amplitude=4e3).tolist()
     [0.0, 4000.0]
     """
+    if _finite_scalars(t, t0, amplitude):  # the fast path of an ODE right-hand side: same value, no arrays
+        return float(amplitude) if t >= t0 else 0.0
     t = finite("t", t)
     t0 = float(finite("t0", t0))
     amplitude = float(finite("amplitude", amplitude))
@@ -88,6 +97,9 @@ def filtered_step_input(t, *, t0: float = 0.0, amplitude: float = 1.0, tau: floa
     >>> round(filtered_step_input(3.01, t0=3.0, amplitude=5e-3, tau=0.01) * 1e3, 4)
     3.1606
     """
+    if _finite_scalars(t, t0, amplitude, tau) and tau > 0:  # the fast path of an ODE right-hand side
+        d = t - t0
+        return float(amplitude) * (1.0 - math.exp(-(d if d > 0.0 else 0.0) / tau))
     t = finite("t", t)
     t0 = float(finite("t0", t0))
     amplitude = float(finite("amplitude", amplitude))
