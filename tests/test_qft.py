@@ -475,3 +475,23 @@ def test_input_validation_names_the_problem():
         qft.stability_bound(qft.Templates(omega=np.array([1.0]), P=tpl.P), 1.2, omega=[2.0])
     with pytest.raises(ValueError, match="no bound frequency lies in the band"):
         qft.spec_bound(tpl, qft.Spec("sensitivity", 0.5, band=(5.0, 10.0)))
+
+
+def test_template_responses_at_other_frequencies_are_python_controls_values():
+    """The plants' responses are evaluated in one batch (cached coefficients): the same numbers as
+    python-control's evaluation of each plant, for a plant callable returning transfer functions and a plant set."""
+    s = control.tf("s")
+
+    def plant(s_, k, a):  # returns a transfer function whatever s_ is
+        return k * (s + 3) / ((s + a) * (s ** 2 + 0.4 * s + 4))
+
+    tpl = qft.templates(plant, qft.grid(k=(1, 10, 3), a=(0.5, 5, 4)), [0.5, 2.0])
+    w = np.geomspace(0.01, 1e3, 200)
+    direct = np.column_stack([plant(s, k, a)(1j * w) for k, a in zip(tpl.cases["k"], tpl.cases["a"], strict=True)])
+    assert np.array_equal(tpl.response(w), direct)
+    assert np.array_equal(tpl.at(w[::10]).P, direct[::10])
+    systems = [1 / (s + 1), (s + 2) / (s ** 3 + 2 * s ** 2 + 3 * s + 1), 5.0 / (s + 1) ** 2]
+    ps = qft.plant_set(systems, w)
+    assert np.array_equal(ps.P, np.column_stack([g(1j * w) for g in systems]))
+    mixed = qft.plant_set([control.ss(systems[1]), systems[0]], w)  # a state-space plant: evaluated by control
+    assert np.allclose(mixed.P[:, 0], direct_ss := systems[1](1j * w), rtol=1e-9) and direct_ss.shape == w.shape

@@ -20,6 +20,7 @@ References
 from __future__ import annotations
 
 import itertools
+from collections import OrderedDict
 from collections.abc import Callable, Mapping, Sequence
 from dataclasses import dataclass, field
 from functools import cached_property
@@ -138,6 +139,40 @@ def _evaluate(plant: Callable, cases: dict, omega: np.ndarray) -> np.ndarray:
     return P
 
 
+# The rational plants' coefficients, built once per plant set: every Templates made from the same cases (or
+# systems) and plant callable, e.g. by :meth:`Templates.at`, shares them. An entry holds its cases and plant, so
+# neither identity can be reused while it is cached.
+_COEFFICIENTS: OrderedDict = OrderedDict()
+_COEFFICIENTS_SIZE = 32
+
+
+def _horner(num: np.ndarray, den: np.ndarray, s: np.ndarray) -> np.ndarray:
+    """``num(s)/den(s)`` (n_s, n_p) for the rows of left-padded coefficient arrays (n_p, k): Horner's rule
+    over all plants at once, the arithmetic of ``numpy.polyval`` (a leading zero leaves 0), so the values are
+    those of python-control's ``TransferFunction.__call__`` bit for bit."""
+    x = s[:, None]
+    yn = np.zeros((s.size, num.shape[0]), complex)
+    for k in range(num.shape[1]):
+        yn = yn * x + num[None, :, k]
+    yd = np.zeros((s.size, den.shape[0]), complex)
+    for k in range(den.shape[1]):
+        yd = yd * x + den[None, :, k]
+    return yn / yd
+
+
+def _padded_coefficients(tfs) -> tuple[np.ndarray, np.ndarray] | None:
+    """Left-padded (n_p, k) numerator and denominator arrays of SISO continuous transfer functions, or None."""
+    if not all(isinstance(g, control.TransferFunction) for g in tfs):
+        return None
+    for g in tfs:
+        tf_coefficients(g)  # validates SISO, continuous time
+    nums = [np.atleast_1d(np.asarray(g.num_array[0, 0], float)) for g in tfs]
+    dens = [np.atleast_1d(np.asarray(g.den_array[0, 0], float)) for g in tfs]
+    kn, kd = max(x.size for x in nums), max(x.size for x in dens)
+    return (np.array([np.pad(x, (kn - x.size, 0)) for x in nums]),
+            np.array([np.pad(x, (kd - x.size, 0)) for x in dens]))
+
+
 def _pade(tau: float, order: int) -> tuple[np.ndarray, np.ndarray]:
     if tau == 0:
         return np.array([1.0]), np.array([1.0])
@@ -218,11 +253,39 @@ class Templates:
         """``P_i/P0`` (n_w, n_p): the shift of each plant's loop from the nominal loop."""
         return self.P / self.nominal[:, None]
 
+    def _coefficients(self) -> tuple[np.ndarray, np.ndarray] | None:
+        """The plants' padded coefficients when their responses are those of transfer functions (the systems
+        of :func:`plant_set`, or a plant callable that returns one), cached per plant set; else None."""
+        key = id(self.systems) if self.systems is not None else id(self.cases)
+        hit = _COEFFICIENTS.get(key)
+        if hit is not None and hit[0] is (self.systems if self.systems is not None else self.cases) \
+                and hit[1] is self.plant:
+            _COEFFICIENTS.move_to_end(key)
+            return hit[2]
+        if self.systems is not None:
+            value = _padded_coefficients(self.systems)
+        elif self.plant is None:
+            value = None
+        else:  # as _evaluate decides: the case-by-case transfer functions only if the callable returns an LTI
+            cases = {k: v for k, v in self.cases.items() if k != self.delay_name}
+            first = self.plant(1j * self.omega, **{k: v[0] for k, v in cases.items()})
+            value = None
+            if isinstance(first, control.LTI):
+                value = _padded_coefficients([self.plant(_S, **{k: v[i] for k, v in cases.items()})
+                                              for i in range(self.n_plants)])
+        _COEFFICIENTS[key] = (self.systems if self.systems is not None else self.cases, self.plant, value)
+        while len(_COEFFICIENTS) > _COEFFICIENTS_SIZE:
+            _COEFFICIENTS.popitem(last=False)
+        return value
+
     def _rational_response(self, omega: np.ndarray) -> np.ndarray:
+        if self.systems is None and self.plant is None:
+            raise ValueError("this template has no plant callable to evaluate at other frequencies")
+        coefficients = self._coefficients()
+        if coefficients is not None:
+            return _horner(*coefficients, 1j * np.asarray(omega, float))
         if self.systems is not None:
             return np.column_stack([freqresp(g, omega) for g in self.systems])
-        if self.plant is None:
-            raise ValueError("this template has no plant callable to evaluate at other frequencies")
         cases = {k: v for k, v in self.cases.items() if k != self.delay_name}
         return _evaluate(self.plant, cases, omega)
 
