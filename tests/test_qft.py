@@ -495,3 +495,17 @@ def test_template_responses_at_other_frequencies_are_python_controls_values():
     assert np.array_equal(ps.P, np.column_stack([g(1j * w) for g in systems]))
     mixed = qft.plant_set([control.ss(systems[1]), systems[0]], w)  # a state-space plant: evaluated by control
     assert np.allclose(mixed.P[:, 0], direct_ss := systems[1](1j * w), rtol=1e-9) and direct_ss.shape == w.shape
+
+
+def test_verify_step_responses_are_python_controls():
+    """verify runs the step responses of all loops in one recursion: python-control's values, bit for bit."""
+    from mechrepro.qft.verification import _step_responses
+
+    s = control.tf("s")
+    systems = [control.ss(k * 4 / (s ** 2 + 2 * z * 2 * s + 4)) for k in (0.5, 1.0) for z in (0.1, 0.7)]
+    systems += [control.ss(3 / (s + 3)), control.ss(control.tf([2.0], [1.0]))]  # first order; no states
+    t = np.linspace(0, 6, 301)
+    y = _step_responses(systems, t)
+    for g, yi in zip(systems, y, strict=True):
+        assert np.array_equal(yi, np.ravel(control.step_response(g, T=t).outputs))
+    assert y[3, -1] == pytest.approx(1.0, abs=0.01) and y[5, 0] == 2.0  # settled at the DC gain; a pure gain

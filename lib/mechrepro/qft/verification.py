@@ -23,10 +23,11 @@ from dataclasses import dataclass, field
 
 import control
 import numpy as np
+from scipy import linalg
 
 from ..validation import nonnegative, positive
 from .frequency import check_omega, db, freqresp, tf_coefficients
-from .plants import Templates
+from .plants import Templates, _horner, _padded_coefficients
 from .specs import Spec, closed_loop
 
 __all__ = ["Verification", "critical_frequencies", "verify"]
@@ -165,8 +166,11 @@ def _plants(plants, delay, pade_order) -> _Plants:
         g = g if isinstance(g, control.TransferFunction) else control.tf(g)
         rational.append(g * control.tf(*control.pade(float(tau), int(pade_order))) if tau > 0 else g)
 
+    coefficients = _padded_coefficients(tfs)  # transfer functions: all evaluated in one batch, same values
+
     def respond(w):
-        P = np.column_stack([freqresp(g, w) for g in tfs])
+        P = (_horner(*coefficients, 1j * np.asarray(w, float)) if coefficients is not None
+             else np.column_stack([freqresp(g, w) for g in tfs]))
         return P * np.exp(-1j * np.asarray(w)[:, None] * d[None, :]) if np.any(d > 0) else P
 
     return _Plants(respond, rational, len(tfs))
@@ -289,6 +293,46 @@ def _refine(evaluate, w, V, lo, hi, levels: int = 4, points: int = 17):
         at = np.where(better, pts[k], at)
         h = 2.0 * h / (points - 1)
     return best, at
+
+
+def _step_responses(systems, t: np.ndarray) -> np.ndarray:
+    """Unit-step responses (n_sys, n_t) of SISO continuous-time state-space systems at the times ``t`` (s).
+
+    python-control's algorithm (``control.step_response`` through ``forced_response``: the input held
+    linear between samples, each system discretised by its own matrix exponential), with the recursion
+    over time run for all systems of a state dimension at once instead of one system at a time.
+    Systems it does not cover (no states, discrete time, unequal time steps) go to ``control.step_response``.
+    """
+    n_t = t.size
+    dt = (t[-1] - t[0]) / (n_t - 1)
+    out = np.empty((len(systems), n_t))
+    groups: dict = {}
+    for k, g in enumerate(systems):
+        simple = (isinstance(g, control.StateSpace) and g.issiso() and g.isctime(strict=True) and g.nstates > 0
+                  and np.allclose(np.diff(t), dt))
+        groups.setdefault(g.nstates if simple else None, []).append(k)
+    for k in groups.pop(None, []):
+        out[k] = np.ravel(control.step_response(systems[k], T=t).outputs)
+    for n, idx in groups.items():
+        Ad, B0, B1, C, D = [], [], [], [], []
+        for k in idx:
+            A, B = np.asarray(systems[k].A), np.asarray(systems[k].B)
+            M = np.block([[A * dt, B * dt, np.zeros((n, 1))], [np.zeros((1, n + 1)), np.identity(1)],
+                          [np.zeros((1, n + 2))]])
+            expM = linalg.expm(M)
+            Ad.append(expM[:n, :n])
+            B1.append(expM[:n, n + 1:])
+            B0.append(expM[:n, n:n + 1] - expM[:n, n + 1:])
+            C.append(np.asarray(systems[k].C))
+            D.append(np.asarray(systems[k].D))
+        Ad, B0, B1, C, D = (np.array(x) for x in (Ad, B0, B1, C, D))
+        X = np.zeros((len(idx), n, n_t))
+        x = np.zeros((len(idx), n, 1))
+        for i in range(1, n_t):  # x_i = Ad x_{i-1} + Bd0 u_{i-1} + Bd1 u_i with u = 1
+            x = Ad @ x + B0 + B1
+            X[:, :, i] = x[:, :, 0]
+        out[idx] = (C @ X + D)[:, 0, :]
+    return out
 
 
 def _margins(L) -> tuple[float, float]:
@@ -455,7 +499,7 @@ def verify(plants, G, F=None, *, specs: Sequence[Spec] | None = None, stability=
         if tt.ndim != 1 or tt.size < 2 or np.any(np.diff(tt) <= 0) or tt[0] < 0:
             raise ValueError("t must be an increasing 1-D array of times >= 0 s")
         Fss = control.ss(Fc)
-        y = np.array([np.ravel(control.step_response(Fss * T, T=tt).outputs) for T in loops])
+        y = _step_responses([Fss * T for T in loops], tt)
         y = np.where(np.isfinite(y), y, np.inf)
         responses = (tt, y)
         trk = [sp for sp in all_specs if sp.kind == "tracking"]
