@@ -38,9 +38,15 @@ __all__ = [
 ]
 
 
+_SCALARS = frozenset((float, int, np.float64))
+
+
 def _finite_scalars(*values) -> bool:
-    """True if every value is a finite Python (or numpy) float or int, not a bool: the scalar fast path."""
-    return all(isinstance(v, (float, int)) and not isinstance(v, bool) and math.isfinite(v) for v in values)
+    """True if every value is a finite Python float or int (not a bool) or numpy float64: the scalar fast path."""
+    for v in values:
+        if type(v) not in _SCALARS or not math.isfinite(v):
+            return False
+    return True
 
 
 def step_input(t, *, t0: float = 0.0, amplitude: float = 1.0):
