@@ -36,6 +36,7 @@ and PyWavelets.
 from __future__ import annotations
 
 from dataclasses import dataclass
+from functools import lru_cache
 
 import numpy as np
 from scipy import signal as ss
@@ -429,12 +430,23 @@ def _unit_tone_gain(n: int, fs: float, freqs: np.ndarray, scales: np.ndarray, wa
         inside = 0.5 * (erf(tau / width) + erf((n - 1 - tau) / width)).mean()
         centre = 0.5 * np.sqrt(s)
         if s < 64:  # small scales: PyWavelets' sampled wavelet reads a little less than sqrt(s) / 2
-            m = int(2 * np.ceil(8 * width) + 1)
-            unit, _ = pywt.cwt(np.cos(2 * np.pi * f * np.arange(m) / fs), [s], wavelet, sampling_period=1.0 / fs,
-                               method="fft")
-            centre = np.abs(unit[0, m // 2])
+            centre = _short_tone_centre(float(f), float(fs), float(s), wavelet, int(2 * np.ceil(8 * width) + 1))
         gain[i] = centre * inside
     return gain
+
+
+@lru_cache(maxsize=4096)
+def _short_tone_centre(f: float, fs: float, s: float, wavelet: str, m: int) -> float:
+    """Modulus of the CWT at scale ``s`` of a unit cosine of ``f`` Hz (``m`` samples at ``fs`` Hz), at its centre.
+
+    It depends on nothing but its arguments, and run-ups analysed on the same frequency grid at the same rate
+    (a healthy rotor and its cracked twin) ask for the same values: computed once each.
+    """
+    import pywt
+
+    unit, _ = pywt.cwt(np.cos(2 * np.pi * f * np.arange(m) / fs), [s], wavelet, sampling_period=1.0 / fs,
+                       method="fft")
+    return np.abs(unit[0, m // 2])
 
 
 def cwt_amplitude(x, fs: float, freqs, *, wavelet: str = "cmor1.5-1.0") -> np.ndarray:
