@@ -475,3 +475,37 @@ def test_input_validation_names_the_problem():
         qft.stability_bound(qft.Templates(omega=np.array([1.0]), P=tpl.P), 1.2, omega=[2.0])
     with pytest.raises(ValueError, match="no bound frequency lies in the band"):
         qft.spec_bound(tpl, qft.Spec("sensitivity", 0.5, band=(5.0, 10.0)))
+
+
+def test_template_responses_at_other_frequencies_are_python_controls_values():
+    """The plants' responses are evaluated in one batch (cached coefficients): the same numbers as
+    python-control's evaluation of each plant, for a plant callable returning transfer functions and a plant set."""
+    s = control.tf("s")
+
+    def plant(s_, k, a):  # returns a transfer function whatever s_ is
+        return k * (s + 3) / ((s + a) * (s ** 2 + 0.4 * s + 4))
+
+    tpl = qft.templates(plant, qft.grid(k=(1, 10, 3), a=(0.5, 5, 4)), [0.5, 2.0])
+    w = np.geomspace(0.01, 1e3, 200)
+    direct = np.column_stack([plant(s, k, a)(1j * w) for k, a in zip(tpl.cases["k"], tpl.cases["a"], strict=True)])
+    assert np.array_equal(tpl.response(w), direct)
+    assert np.array_equal(tpl.at(w[::10]).P, direct[::10])
+    systems = [1 / (s + 1), (s + 2) / (s ** 3 + 2 * s ** 2 + 3 * s + 1), 5.0 / (s + 1) ** 2]
+    ps = qft.plant_set(systems, w)
+    assert np.array_equal(ps.P, np.column_stack([g(1j * w) for g in systems]))
+    mixed = qft.plant_set([control.ss(systems[1]), systems[0]], w)  # a state-space plant: evaluated by control
+    assert np.allclose(mixed.P[:, 0], direct_ss := systems[1](1j * w), rtol=1e-9) and direct_ss.shape == w.shape
+
+
+def test_verify_step_responses_are_python_controls():
+    """verify runs the step responses of all loops in one recursion: python-control's values, bit for bit."""
+    from mechrepro.qft.verification import _step_responses
+
+    s = control.tf("s")
+    systems = [control.ss(k * 4 / (s ** 2 + 2 * z * 2 * s + 4)) for k in (0.5, 1.0) for z in (0.1, 0.7)]
+    systems += [control.ss(3 / (s + 3)), control.ss(control.tf([2.0], [1.0]))]  # first order; no states
+    t = np.linspace(0, 6, 301)
+    y = _step_responses(systems, t)
+    for g, yi in zip(systems, y, strict=True):
+        assert np.array_equal(yi, np.ravel(control.step_response(g, T=t).outputs))
+    assert y[3, -1] == pytest.approx(1.0, abs=0.01) and y[5, 0] == 2.0  # settled at the DC gain; a pure gain

@@ -19,6 +19,8 @@ are :func:`control.frequency_response` and :func:`control.step_response`.
 
 from __future__ import annotations
 
+import math
+
 import control
 import numpy as np
 
@@ -33,6 +35,17 @@ __all__ = [
     "step_info_table",
     "step_responses_agree",
 ]
+
+
+_SCALARS = frozenset((float, int, np.float64))
+
+
+def _finite_scalars(*values) -> bool:
+    """True if every value is a finite Python float or int (not a bool) or numpy float64: the scalar fast path."""
+    for v in values:
+        if type(v) not in _SCALARS or not math.isfinite(v):
+            return False
+    return True
 
 
 def step_input(t, *, t0: float = 0.0, amplitude: float = 1.0):
@@ -62,6 +75,8 @@ def step_input(t, *, t0: float = 0.0, amplitude: float = 1.0):
     >>> step_input([0.0, 2.0], t0=1.0, amplitude=2.5).tolist()
     [0.0, 2.5]
     """
+    if _finite_scalars(t, t0, amplitude):  # the fast path of an ODE right-hand side: same value, no arrays
+        return float(amplitude) if t >= t0 else 0.0
     t = finite("t", t)
     t0 = float(finite("t0", t0))
     amplitude = float(finite("amplitude", amplitude))
@@ -99,6 +114,9 @@ def filtered_step_input(t, *, t0: float = 0.0, amplitude: float = 1.0, tau: floa
     >>> round(float(filtered_step_input(1.5, t0=1.0, amplitude=2.0, tau=0.5)), 4)
     1.2642
     """
+    if _finite_scalars(t, t0, amplitude, tau) and tau > 0:  # the fast path of an ODE right-hand side
+        d = t - t0
+        return float(amplitude) * (1.0 - math.exp(-(d if d > 0.0 else 0.0) / tau))
     t = finite("t", t)
     t0 = float(finite("t0", t0))
     amplitude = float(finite("amplitude", amplitude))
