@@ -50,7 +50,8 @@ import pandas as pd
 from scipy.stats import qmc
 
 __all__ = ["SCHEDULER_ENV", "Choice", "SweepPlan", "SweepResult", "Uniform", "central_readings", "deciding_inputs",
-           "sweep", "sweep_plans", "within_threshold"]
+           "sweep", "sweep_plans", "within_threshold",
+           "within_threshold_of"]
 
 #: the environment variable naming a Dask scheduler address (used when ``scheduler`` is not given)
 SCHEDULER_ENV = "MECHREPRO_SCHEDULER"
@@ -635,6 +636,33 @@ def within_threshold(values, *, threshold: float) -> bool:
     from .validation import finite
 
     return bool(np.max(finite("values", values)) < float(finite("threshold", threshold)))
+
+
+def within_threshold_of(table: Mapping, *, reading: str, threshold: float) -> bool:
+    """:func:`within_threshold` of the values one reading of a statement measures: sweep a threshold and a reading.
+
+    Parameters
+    ----------
+    table : mapping
+        ``reading -> values`` (each the measured quantities under that reading, same unit as ``threshold``).
+    reading : str
+        The reading (a :class:`Choice` over ``table``'s keys).
+    threshold : float
+        The limit.
+
+    Returns
+    -------
+    bool
+
+    Examples
+    --------
+    >>> table = {"largest difference": [0.26], "figures": [0.05, 0.02]}
+    >>> within_threshold_of(table, reading="figures", threshold=0.1)
+    True
+    """
+    if reading not in table:
+        raise ValueError(f"unknown reading {reading!r}; readings are {', '.join(map(str, table))}")
+    return within_threshold(table[reading], threshold=threshold)
 
 
 def _py(v):

@@ -31,14 +31,17 @@ from __future__ import annotations
 from collections.abc import Mapping
 from dataclasses import dataclass
 
+import control
 import numpy as np
 
 from .. import qft
+from ..signal.steps import step_metrics
+from .linear import LinearPlant, open_loop_tf
 from ..validation import positive
 from .qft_problem import QFTSpecs, qft_problem, worst_case
 from .system import HydraulicSystem
 
-__all__ = ["ForceControlDesigns", "force_control_designs"]
+__all__ = ["ForceControlDesigns", "force_control_designs", "loop_diagnosis"]
 
 
 @dataclass(frozen=True)
@@ -152,3 +155,80 @@ def force_control_designs(hoses: HydraulicSystem, pipes: HydraulicSystem, uncert
                                                **options),
               "pipes, Eqs. (36)-(37)": qft.verify(templates["pipes"].plants_tf, *pipe_design, **options)}
     return ForceControlDesigns(templates=templates, bounds=bounds, solution=solution, checks=checks)
+
+
+def loop_diagnosis(plant: LinearPlant, controller, prefilter=None, *, t_end: float = 1.5, points: int = 3001) -> dict:
+    """Why a PI loop of Eq. (16) with a prefilter responds like the prefilter alone (the pipe design of Sec. 5).
+
+    With ``G = (k_p s + k_i)/s`` the loop has one slow closed-loop pole next to
+    the controller's zero ``-k_i/k_p``: a pole-zero dipole of negligible
+    residue, so ``F T`` is nearly ``F``. This computes the pieces of that
+    argument from the full Eq. (16) and from the first-order model of Eq. (19).
+
+    Parameters
+    ----------
+    plant : LinearPlant
+        The nominal plant (null-point coefficients).
+    controller : control.LTI
+        ``G(s)`` [V/N] (a PI controller for the Eq. 19 coefficients).
+    prefilter : control.LTI, optional
+        ``F(s)`` [-] (default 1).
+    t_end : float
+        End of the step responses [s].
+    points : int
+        Samples of the step responses.
+
+    Returns
+    -------
+    dict
+        ``crossover`` [rad/s]: where ``|P G| = 1``; ``zero`` [1/s]: the controller zero
+        nearest the origin; ``slow_pole`` [1/s]: the closed-loop pole of ``T`` nearest it;
+        ``dipole_residue`` [-]: the residue of ``T`` at that pole (its weight in a unit
+        step); ``eq19_b``, ``eq19_c``: the closed-loop polynomial of Eq. (19) with ``G``,
+        ``s^2 + b s + c`` (PI controllers); ``ft_overshoot`` [%], ``ft_settling`` [s]:
+        the linear step response of ``F T`` (1 % band); ``f_overshoot``, ``f_settling``:
+        those of ``F`` alone; ``prefilter_damping`` [-] of a second-order ``F``.
+
+    References
+    ----------
+    Eqs. (16), (19), (36)-(37) and Sec. 5 of Ledezma Perez et al. (2018).
+
+    Examples
+    --------
+    >>> p = LinearPlant(k_qu=5.6e-5, k_c=6.4e-13, k_h=1.37e7, a_u=1.5833e-3, m=13.1, f_v=100.0, k_s=2e7,
+    ...                 omega_nv=1099.0, xi_v=0.9)
+    >>> d = loop_diagnosis(p, control.tf([5e-4, 2e-3], [1.0, 0.0]), control.tf([484.0], [1.0, 44.0, 484.0]))
+    >>> round(d["zero"], 6), abs(d["slow_pole"] - d["zero"]) < 0.2, abs(d["ft_settling"] - d["f_settling"]) < 0.02
+    (-4.0, True, True)
+    """
+    p_u = open_loop_tf(plant)[0]
+    F = control.tf([1.0], [1.0]) if prefilter is None else prefilter
+    L = p_u * controller
+    T = control.feedback(L, 1)
+    zeros = np.asarray(control.zeros(controller))
+    if zeros.size == 0:
+        raise ValueError("controller has no zero: the dipole argument needs one (a PI controller)")
+    zero = complex(zeros[np.argmin(np.abs(zeros))])
+    poles = np.asarray(control.poles(T))
+    slow = complex(poles[np.argmin(np.abs(poles - zero))])
+    w = np.geomspace(1e-2, 1e4, 4001)
+    mag = np.abs(np.asarray(control.frequency_response(L, w).complex).ravel())
+    k = int(np.argmax(mag < 1.0))
+    crossover = float(np.exp(np.interp(0.0, [np.log(mag[k]), np.log(mag[k - 1])], [np.log(w[k]), np.log(w[k - 1])])))
+    num, den = (np.ravel(c[0][0]) for c in control.tfdata(T))
+    others = poles[np.abs(poles - slow) > 1e-12 * max(1.0, abs(slow))]
+    residue = complex(np.polyval(num, slow) / (np.prod(slow - others) * den[0]) / slow)
+    num_g, den_g = (np.ravel(c[0][0]) for c in control.tfdata(control.tf(controller)))
+    b = plant.k_qu * plant.k_eq / plant.a_u
+    a = plant.k_c * plant.k_eq / plant.a_u**2
+    kp, ki = (num_g[-2] / den_g[0], num_g[-1] / den_g[0]) if num_g.size >= 2 else (0.0, num_g[-1] / den_g[0])
+    t = np.linspace(0.0, float(t_end), int(points))
+    out = {"crossover": crossover, "zero": zero.real, "slow_pole": slow.real, "dipole_residue": abs(residue),
+           "eq19_b": float(a + b * kp), "eq19_c": float(b * ki)}
+    for name, sys in (("ft", F * T), ("f", F)):
+        y = np.ravel(control.step_response(sys, T=t).outputs)
+        m = step_metrics(t, y, t0=0.0, final=float(np.real(control.dcgain(sys))), initial=0.0)
+        out[f"{name}_overshoot"], out[f"{name}_settling"] = m["overshoot"], m["settling_time"]
+    f_den = np.ravel(control.tfdata(control.tf(F))[1][0][0])
+    out["prefilter_damping"] = float(f_den[1] / (2 * np.sqrt(f_den[2] * f_den[0]))) if f_den.size == 3 else float("nan")
+    return out

@@ -41,6 +41,7 @@ from ..validation import check_fields, finite, positive
 __all__ = [
     "LinearPlant",
     "OpenLoopCoefficients",
+    "calibrated_mechanical_poles",
     "comparison_frequencies",
     "friction_for_mechanical_pole",
     "implied_by_poles",
@@ -54,6 +55,7 @@ __all__ = [
     "pole_table",
     "reduced_disturbance_tf",
     "reduced_model_error",
+    "reduced_model_joint_search",
     "reduced_model_poles",
     "reduced_tf",
     "stiffness_for_hydraulic_pole",
@@ -574,6 +576,64 @@ def friction_for_mechanical_pole(plant: LinearPlant, real_part, *, model: str = 
     return out.item() if np.ndim(out) == 0 else out
 
 
+def calibrated_mechanical_poles(plant: LinearPlant, k_h_values, *, real_part: float, rounding: float = 0.0,
+                                model: str = "eq16") -> dict:
+    """Calibrate the friction on one row of Table 1 and predict the mechanical real parts of the others.
+
+    ``f_v`` is fitted so that the mechanical pair of the first stiffness has
+    the real part ``real_part`` (:func:`friction_for_mechanical_pole`); the
+    other rows are then out-of-sample checks. The fitted friction is only known
+    to within the rounding of its target, so each predicted real part comes
+    with the change that rounding causes (half the change between the frictions
+    fitted to ``real_part -+ rounding``).
+
+    Parameters
+    ----------
+    plant : LinearPlant
+        The other inputs (its ``k_h`` and ``f_v`` are replaced).
+    k_h_values : array_like
+        Stiffnesses of the rows [N/m]; the first is the calibration row.
+    real_part : float
+        Printed real part of the calibration row [1/s], < 0.
+    rounding : float
+        Half a unit of its last printed digit [1/s], >= 0.
+    model : {"eq16", "eq18"}
+        Roots of Eq. (16), or the factor of Eq. (18) (``-f_v/2M``, the same in every row).
+
+    Returns
+    -------
+    dict
+        ``f_v`` [N s/m] and ``f_v_range`` (fitted to the ends of the rounding);
+        ``mech_re`` [1/s] (one per row) and ``mech_re_bound`` [1/s].
+
+    References
+    ----------
+    Eqs. (16), (18) and Table 1 of Ledezma Perez et al. (2018).
+
+    Examples
+    --------
+    In Eq. (18) the real part is the same in every row:
+
+    >>> p = LinearPlant(k_qu=5.6e-5, k_c=6.4e-13, k_h=1.5e7, a_u=1.5833e-3, m=13.1, f_v=100.0, k_s=9.8e7,
+    ...                 omega_nv=1099.0, xi_v=0.9)
+    >>> out = calibrated_mechanical_poles(p, [1.5e7, 1.5e6], real_part=-11.6, rounding=0.05, model="eq18")
+    >>> [round(x, 9) for x in out["mech_re"]], round(out["f_v"], 2)
+    [-11.6, -11.6], 303.92
+    """
+    k_h = positive("k_h_values", k_h_values).ravel()
+    rounding = float(finite("rounding", rounding))
+    if rounding < 0:
+        raise ValueError(f"rounding must be >= 0, got {rounding!r}")
+    if model not in ("eq16", "eq18"):
+        raise ValueError(f"model must be 'eq16' or 'eq18', got {model!r}")
+    targets = float(real_part) + np.array([0.0, -rounding, rounding])
+    fits = friction_for_mechanical_pole(plant, targets, model=model, k_h=float(k_h[0]))
+    column = "mech_re_16" if model == "eq16" else "mech_re"
+    parts = np.array([pole_table(replace(_plant(plant), f_v=float(f)), k_h)[column].to_numpy() for f in fits])
+    return {"f_v": float(fits[0]), "f_v_range": (float(min(fits[1:])), float(max(fits[1:]))),
+            "mech_re": parts[0], "mech_re_bound": np.abs(parts[2] - parts[1]) / 2}
+
+
 def comparison_frequencies(plant: LinearPlant, *, w_min: float = 0.01, w_max: float = 1e4,
                            points: int = 4000) -> np.ndarray:
     """Frequencies [rad/s] for comparing Eq. (16) with Eq. (18): log-spaced, refined around the mechanical resonance.
@@ -664,6 +724,97 @@ def reduced_model_error(plant: LinearPlant, *, w_min: float = 0.01, w_max: float
     return out
 
 
+def reduced_model_joint_search(plant: LinearPlant, *, mag_db: float, phase_deg: float, mag_tol: float,
+                               phase_tol: float, box: dict, starts=None, n_starts: int = 2, maxiter: int = 60) -> dict:
+    """A targeted search for inputs at which :func:`reduced_model_error` gives a printed pair *at once*.
+
+    Minimises the distance ``max(|mag - mag_db|/mag_tol, |phase - phase_deg|/phase_tol)``
+    (``<= 1``: both printed values reproduced) with Nelder-Mead in log coordinates
+    over the continuous inputs of ``box``, once per value of each listed input,
+    from the closest samples of a sweep.
+
+    Parameters
+    ----------
+    plant : LinearPlant
+        The inputs of Eqs. (16) and (18).
+    mag_db, phase_deg : float
+        The printed largest differences [dB], [deg].
+    mag_tol, phase_tol : float
+        Their printed precision (half a unit of the last digit) [dB], [deg], > 0.
+    box : dict
+        ``name -> (low, high)`` (searched, log-scaled) or ``name -> [values]`` (each tried), for
+        keyword arguments of :func:`reduced_model_error` (``k_h``, ``f_v``, ``k_s``, ``w_max``).
+    starts : pandas.DataFrame, optional
+        Sweep samples with a column per name of ``box`` and ``mag_db``, ``phase_deg`` (a
+        ``SweepResult.frame``): the ``n_starts`` closest per listed value start the search
+        (default: the centre of the box).
+    n_starts : int
+        Starts per listed value.
+    maxiter : int
+        Nelder-Mead iterations per start.
+
+    Returns
+    -------
+    dict
+        ``distance`` [-]: the smallest distance found (> 1: no searched point gives both);
+        ``point``: its inputs; ``mag_db``, ``phase_deg`` there; ``evaluations``.
+
+    References
+    ----------
+    Sec. 3.1.2 of Ledezma Perez et al. (2018).
+
+    Examples
+    --------
+    >>> p = LinearPlant(k_qu=5.6e-5, k_c=6.4e-13, k_h=2.24e6, a_u=1.5833e-3, m=13.1, f_v=100.0, k_s=9.8e7,
+    ...                 omega_nv=1099.0, xi_v=0.9)
+    >>> out = reduced_model_joint_search(p, mag_db=0.2, phase_deg=0.003, mag_tol=0.05, phase_tol=0.0005,
+    ...                                  box={"w_max": (150.0, 1e4)}, maxiter=10)
+    >>> out["distance"] > 1
+    True
+    """
+    from scipy.optimize import minimize
+
+    p = _plant(plant)
+    mag_tol, phase_tol = float(positive("mag_tol", mag_tol)), float(positive("phase_tol", phase_tol))
+    cont = {k: tuple(float(x) for x in positive(k, v)) for k, v in box.items() if isinstance(v, tuple)}
+    listed = {k: list(v) for k, v in box.items() if not isinstance(v, tuple)}
+    if not cont:
+        raise ValueError("box needs at least one continuous (low, high) input to search")
+    names = list(cont)
+    lo, hi = np.log([cont[n][0] for n in names]), np.log([cont[n][1] for n in names])
+    evaluations = 0
+
+    def distance(kw):
+        nonlocal evaluations
+        evaluations += 1
+        e = reduced_model_error(p, **kw)
+        return max(abs(e["mag_db"] - mag_db) / mag_tol, abs(e["phase_deg"] - phase_deg) / phase_tol), e
+
+    combos = [dict(zip(listed, v, strict=True)) for v in np.array(np.meshgrid(*listed.values())).T.reshape(
+        -1, len(listed))] if listed else [{}]
+    best = {"distance": math.inf}
+    for fixed in combos:
+        fixed = {k: float(v) for k, v in fixed.items()}
+        if starts is not None:
+            rows = starts
+            for k, v in fixed.items():
+                rows = rows[np.isclose(rows[k].astype(float), v)]
+            d = np.maximum(np.abs(rows["mag_db"] - mag_db) / mag_tol, np.abs(rows["phase_deg"] - phase_deg) / phase_tol)
+            x0s = [np.log(rows.loc[i, names].to_numpy(float)) for i in d.sort_values().index[:int(n_starts)]]
+        else:
+            x0s = [(lo + hi) / 2]
+        for x0 in x0s or [(lo + hi) / 2]:
+            res = minimize(lambda x, fixed=fixed: distance(fixed | dict(zip(names, np.exp(np.clip(x, lo, hi)),
+                                                                            strict=True)))[0],
+                           np.clip(x0, lo, hi), method="Nelder-Mead", bounds=list(zip(lo, hi, strict=True)),
+                           options={"maxiter": int(maxiter), "xatol": 1e-3, "fatol": 1e-3})
+            point = fixed | dict(zip(names, np.exp(np.clip(res.x, lo, hi)).tolist(), strict=True))
+            dist, e = distance(point)
+            if dist < best["distance"]:
+                best = {"distance": float(dist), "point": point, "mag_db": e["mag_db"], "phase_deg": e["phase_deg"]}
+    return {**best, "evaluations": evaluations}
+
+
 def reduced_disturbance_tf(plant: LinearPlant) -> control.TransferFunction:
     """Disturbance path ``F_e/X_L = -K_eq s / (s + K_c K_eq/A_u^2)`` [N/m] without mass, friction and valve dynamics.
 
@@ -698,7 +849,7 @@ def reduced_disturbance_tf(plant: LinearPlant) -> control.TransferFunction:
     return control.tf([-p.k_eq, 0.0], [1.0, -p.hydraulic_pole])
 
 
-def output_impedance(plant: LinearPlant, *, band=(1.0, 100.0), points: int = 50) -> dict:
+def output_impedance(plant: LinearPlant, *, band=(1.0, 100.0), points: int = 50, controller=None) -> dict:
     """The disturbance path ``F_e/X_L`` of Eq. (16): its limits and its size over a band.
 
     Parameters
@@ -710,6 +861,11 @@ def output_impedance(plant: LinearPlant, *, band=(1.0, 100.0), points: int = 50)
         hydraulic pole, below the mechanical resonance).
     points : int
         Log-spaced points of the band.
+    controller : control.LTI, optional
+        A proper controller ``G(s)`` [V/N]: adds ``initial_closed_loop`` [N/m], the same
+        limit for the closed loop of Eq. (17), ``-N_2/(D + G N_1)`` (``N_1 = c0`` is a
+        constant, so ``G N_1`` cannot change the leading term: it is ``-K_S`` for any
+        proper ``G``).
 
     Returns
     -------
@@ -731,6 +887,11 @@ def output_impedance(plant: LinearPlant, *, band=(1.0, 100.0), points: int = 50)
     >>> out = output_impedance(p)
     >>> out["dc"], round(out["initial"] / p.k_s, 9)
     (0.0, -1.0)
+
+    With a PI controller, the initial value of the closed loop of Eq. (17) is still ``-K_S``:
+
+    >>> round(output_impedance(p, controller=control.tf([5e-4, 2e-3], [1.0, 0.0]))["initial_closed_loop"] / p.k_s, 9)
+    -1.0
     """
     p = _plant(plant)
     lo, hi = (float(b) for b in positive("band", band))
@@ -741,9 +902,22 @@ def output_impedance(plant: LinearPlant, *, band=(1.0, 100.0), points: int = 50)
     w = np.geomspace(lo, hi, int(points))
     mid = np.abs(np.asarray(control.frequency_response(p_x, w).complex).ravel())
     g = reduced_disturbance_tf(p)
-    return {"k_eq": p.k_eq, "initial": float(num[0] / den[0]) if num.size == den.size else 0.0,
-            "initial_massless": float(g.num[0][0][0] / g.den[0][0][0]), "dc": float(abs(num[-1] / den[-1])),
-            "band_mean": float(mid.mean())}
+    out = {"k_eq": p.k_eq, "initial": float(num[0] / den[0]) if num.size == den.size else 0.0,
+           "initial_massless": float(g.num[0][0][0] / g.den[0][0][0]), "dc": float(abs(num[-1] / den[-1])),
+           "band_mean": float(mid.mean())}
+    if controller is not None:
+        if not isinstance(controller, control.LTI) or not controller.issiso():
+            raise ValueError(f"controller must be a SISO control system, got {type(controller).__name__}")
+        num_g, den_g = (np.ravel(c[0][0]).astype(float) for c in control.tfdata(control.tf(controller)))
+        num_g = np.trim_zeros(num_g, "f")
+        if num_g.size > den_g.size:
+            raise ValueError("controller must be proper (numerator degree <= denominator degree)")
+        c = open_loop_coefficients(p)
+        closed_den = np.polyadd(np.polymul(den_g, np.array(c.a[::-1])), np.polymul(num_g, [c.c0]))
+        closed_num = np.polymul(den_g, num)  # -N_2 times den_G
+        out["initial_closed_loop"] = (float(closed_num[0] / closed_den[0]) if closed_num.size == closed_den.size
+                                      else 0.0)
+    return out
 
 
 def lower_output_impedance(plant: LinearPlant, other: LinearPlant, *, w_low: float, w_high: float,

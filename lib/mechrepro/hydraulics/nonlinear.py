@@ -382,6 +382,35 @@ class ForceStepScenario:
         if not self.disturbance_time > self.step_time:
             raise ValueError(f"ForceStepScenario.disturbance_time must follow step_time, got {self.disturbance_time!r}")
 
+    @classmethod
+    def from_appendix(cls, appendix, *, step_force: float, disturbance: float = 0.0, disturbance_tau: float = 0.05,
+                      t_start: float = 0.0, t_end: float | None = None) -> ForceStepScenario:
+        """The scenario of Fig. 8 with the step and disturbance times of ``appendix.csv``.
+
+        Parameters
+        ----------
+        appendix : mapping
+            :func:`~mechrepro.hydraulics.read_appendix`: its ``step_time`` and ``disturbance_time`` [s] are used.
+        step_force, disturbance, disturbance_tau, t_start : float
+            As in the class.
+        t_end : float, optional
+            End [s] (default: 1.5 s after the disturbance starts).
+
+        Examples
+        --------
+        >>> sc = ForceStepScenario.from_appendix({"step_time": 2.0, "disturbance_time": 3.0}, step_force=4e3,
+        ...                                      disturbance=5e-3, t_start=1.5)
+        >>> sc.step_time, sc.disturbance_time, sc.t_end
+        (2.0, 3.0, 4.5)
+        """
+        try:
+            step_time, disturbance_time = float(appendix["step_time"]), float(appendix["disturbance_time"])
+        except (KeyError, TypeError, ValueError):
+            raise ValueError("appendix needs numeric 'step_time' and 'disturbance_time' (read_appendix)") from None
+        return cls(step_force=step_force, step_time=step_time, disturbance=disturbance,
+                   disturbance_time=disturbance_time, disturbance_tau=disturbance_tau, t_start=t_start,
+                   t_end=disturbance_time + 1.5 if t_end is None else t_end)
+
     @property
     def reference(self) -> Callable:
         """``F_ref(t)`` [N]: :func:`mechrepro.signal.step_input`."""
@@ -539,7 +568,9 @@ def run_scenarios(cases: dict, scenario: ForceStepScenario, *, dt: float = 5e-4,
 def step_response_study(system: HydraulicSystem, scenario: ForceStepScenario, *, controller, prefilter=None,
                         overshoot_max: float, settling_range: tuple, f_v: float | None = None,
                         k_s: float | None = None, f_c: float | None = None, window: float = 0.6,
-                        dt: float = 1e-3) -> dict:
+                        dt: float = 1e-3, x_p0: float | None = None, k_vp: float | None = None,
+                        omega_nv: float | None = None, xi_v: float | None = None, delay: float | None = None,
+                        pade_order: int = 2) -> dict:
     """The reference step of ``scenario`` alone, with friction and load stiffness replaced (for sweeps).
 
     Simulates from 0.05 s before the step to ``window`` after it (or to the
@@ -567,6 +598,19 @@ def step_response_study(system: HydraulicSystem, scenario: ForceStepScenario, *,
         Simulated time after the step [s].
     dt : float
         Output sample time [s].
+    x_p0 : float, optional
+        Piston position at the block, from mid-stroke [m] (default 0): the load
+        sits at ``x_p0``, so the chamber volumes, and the stiffness, are those of
+        that position (Eq. 23 at the stroke ends, Eq. 24 at mid-stroke).
+    k_vp, omega_nv, xi_v : float, optional
+        Valve flow coefficient [m^3/(s Pa^0.5)], natural frequency [rad/s] and
+        damping [-] (default: the valve's).
+    delay : float, optional
+        A time delay of the controller [s], >= 0 (a digital controller's hold and
+        computation; about half the sample time for a zero-order hold), as a Padé
+        approximant of order ``pade_order`` in series with ``G``.
+    pade_order : int
+        Order of that approximant.
 
     Returns
     -------
@@ -594,11 +638,19 @@ def step_response_study(system: HydraulicSystem, scenario: ForceStepScenario, *,
     """
     cyl = system.cylinder
     changes = {k: float(v) for k, v in (("f_v", f_v), ("f_c", f_c)) if v is not None}
+    valve_changes = {k: float(v) for k, v in (("k_vp", k_vp), ("omega_nv", omega_nv), ("xi_v", xi_v))
+                     if v is not None}
     sys_ = replace(system, cylinder=replace(cyl, **changes) if changes else cyl,
+                   valve=replace(system.valve, **valve_changes) if valve_changes else system.valve,
                    k_s=system.k_s if k_s is None else float(k_s))
+    x0 = 0.0 if x_p0 is None else float(finite("x_p0", x_p0))
+    if abs(x0) >= cyl.stroke / 2:
+        raise ValueError(f"x_p0 must lie inside the stroke (|x_p0| < {cyl.stroke / 2!r} m), got {x_p0!r}")
+    if delay is not None and float(nonnegative("delay", delay)) > 0:
+        controller = controller * control.tf(*control.pade(float(delay), int(pade_order)))
     lo, hi = (float(x) for x in settling_range)
     t_end = min(scenario.step_time + float(positive("window", window)), scenario.disturbance_time)
     res = simulate(sys_, t_end, t_start=scenario.step_time - 0.05, reference=scenario.reference,
-                   controller=controller, prefilter=prefilter, dt=dt)
+                   controller=controller, prefilter=prefilter, dt=dt, x_load=x0)
     m = step_metrics(res.t, res.F_e, t0=scenario.step_time, final=scenario.step_force, initial=0.0)
     return {**m, "misses_specs": not bool(m["overshoot"] <= overshoot_max and lo <= m["settling_time"] <= hi)}

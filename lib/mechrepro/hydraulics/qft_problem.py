@@ -36,14 +36,16 @@ import control
 import numpy as np
 import pandas as pd
 
-from ..validation import positive
-from .linear import LinearPlant, open_loop_tf
+from ..validation import nonnegative, positive
+from .linear import LinearPlant, open_loop_coefficients, open_loop_tf
 from .system import HydraulicSystem
 
 __all__ = [
     "UNCERTAIN_PARAMETERS",
     "QFTProblem",
     "QFTSpecs",
+    "TABLE2_CLAIMS",
+    "design_margins",
     "design_meets_specs",
     "design_record",
     "write_design_record",
@@ -51,6 +53,7 @@ __all__ = [
     "qft_specs",
     "read_design_frequencies",
     "read_transfer_functions",
+    "table2_box",
     "uncertain_plant",
     "verification_table",
     "worst_case",
@@ -58,6 +61,35 @@ __all__ = [
 
 #: the uncertain parameters of Table 2, in its order (names of :class:`LinearPlant` fields)
 UNCERTAIN_PARAMETERS = ("f_v", "k_qu", "k_c", "k_h", "omega_nv", "xi_v")
+#: the claim-id stem of each parameter's row in ``claims.csv`` (``table2.<stem>.lo|nominal|hi``)
+TABLE2_CLAIMS = {"f_v": "fv", "k_qu": "kqu", "k_c": "kc", "k_h": "kh", "omega_nv": "wnv", "xi_v": "xi"}
+
+
+def table2_box(published: Callable[[str], float]) -> dict[str, tuple[float, float, float]]:
+    """Table 2's uncertainty box, ``parameter -> (low, nominal, high)``, read from the printed claims.
+
+    Parameters
+    ----------
+    published : callable
+        ``claim id -> printed value`` (``Claims.published_value``, or a notebook's ``published``),
+        asked for ``table2.<stem>.lo``, ``.nominal`` and ``.hi`` of every :data:`TABLE2_CLAIMS` stem.
+
+    Returns
+    -------
+    dict
+        One entry per :data:`UNCERTAIN_PARAMETERS` (units of :class:`LinearPlant`), as
+        :func:`qft_problem` takes it.
+
+    Examples
+    --------
+    >>> box = table2_box(lambda cid: {"lo": 1.0, "nominal": 2.0, "hi": 3.0}[cid.rsplit(".", 1)[1]])
+    >>> box["k_c"], list(box) == list(UNCERTAIN_PARAMETERS)
+    ((1.0, 2.0, 3.0), True)
+    """
+    if not callable(published):
+        raise ValueError(f"published must be a callable claim id -> value, got {type(published).__name__}")
+    return {name: tuple(float(published(f"table2.{TABLE2_CLAIMS[name]}.{end}")) for end in ("lo", "nominal", "hi"))
+            for name in UNCERTAIN_PARAMETERS}
 
 
 def _table(source, filename) -> tuple[pd.DataFrame, str]:
@@ -523,3 +555,131 @@ def write_design_record(path, controller, prefilter=None, *, note: str = "") -> 
     path.parent.mkdir(parents=True, exist_ok=True)
     path.write_text(json.dumps(design_record(controller, prefilter, note=note), indent=2) + "\n", encoding="utf-8")
     return path
+
+
+def _polynomial(sys) -> tuple[np.ndarray, np.ndarray]:
+    """Numerator and denominator (descending powers of s) of a continuous SISO transfer function."""
+    if not isinstance(sys, control.LTI) or not sys.issiso():
+        raise ValueError(f"expected a SISO control system, got {type(sys).__name__}")
+    num, den = (np.ravel(c[0][0]).astype(float) for c in control.tfdata(control.tf(sys)))
+    return num, den
+
+
+def design_margins(system: HydraulicSystem, uncertainty: Mapping[str, tuple], specs: QFTSpecs, *, controller,
+                   prefilter=None, stiffness: str = "line", k_c_max: float | None = None, k_s: float | None = None,
+                   tolerance: float = 0.0) -> dict:
+    """How far a given design is from Eqs. (31)-(33) on the plant set, exactly at the design frequencies.
+
+    What a QFT design guarantees by construction: the bounds hold at the
+    frequencies it was designed on (Omega_1 for stability and tracking,
+    Omega_2 for disturbance rejection) for every plant of the set, and every
+    closed loop is stable. Eq. (16) is evaluated on the whole grid at once
+    (:func:`open_loop_coefficients` per plant, polynomials at ``j omega``), and
+    closed-loop stability from the roots of ``den_G D + num_G c0``: cheap
+    enough to sweep the plant set the paper does not print.
+
+    Parameters
+    ----------
+    system : HydraulicSystem
+        The plant (fixed inputs, and its stiffness range).
+    uncertainty : mapping
+        The box (see :func:`qft_problem`; Table 2's is :func:`table2_box`).
+    specs : QFTSpecs
+        The specifications and design frequencies.
+    controller, prefilter : control.LTI
+        ``G(s)`` [V/N] and ``F(s)`` [-] (default 1).
+    stiffness : {"line", "cylinder"}
+        The set's stiffness range: Eqs. (24)-(23) with the system's line, or
+        the cylinder's mid-stroke stiffness alone (one value).
+    k_c_max : float, optional
+        Upper end of the flow-pressure coefficient [m^3/(s Pa)] replacing the box's
+        (the top of the plant set; it must not be below the box's lower end).
+    k_s : float, optional
+        Load stiffness [N/m] replacing the system's.
+    tolerance : float
+        Excess [dB] still counted as met (a verification tolerance), >= 0.
+
+    Returns
+    -------
+    dict
+        ``stability``, ``sensitivity``, ``tracking``: the worst excess over the
+        plants and design frequencies [dB] (<= 0: met; tracking counts both
+        limits of Eq. 33); ``worst`` [dB], their maximum; ``stable`` (bool:
+        every closed loop); ``meets`` (bool: stable and ``worst <= tolerance``);
+        ``k_c_worst_sensitivity`` [m^3/(s Pa)], the ``K_c`` of the worst plant of
+        disturbance rejection.
+
+    References
+    ----------
+    Sec. 4, Eqs. (16), (31)-(33) and Table 2 of Ledezma Perez et al. (2018).
+
+    Examples
+    --------
+    A single plant of a proportional loop, against a direct python-control computation:
+
+    >>> import pathlib, mechrepro
+    >>> from mechrepro.hydraulics import system_from_tables
+    >>> sys = system_from_tables(pathlib.Path(mechrepro.__file__).parents[2] / "data" / "01-hydraulic-force-control",
+    ...                          line="pipe", k_s=2e7)
+    >>> s = control.tf("s")
+    >>> specs = qft_specs({"tr_upper": 1 / (s + 1), "tr_lower": 1 / (s + 2), "delta2": s / (s + 15)},
+    ...                   {"omega_1": [1.0, 10.0], "omega_2": [1.0]}, delta1=1.3)
+    >>> p = sys.linear_plant(k_h=sys.stiffness())
+    >>> box = {n: (getattr(p, n),) * 3 for n in UNCERTAIN_PARAMETERS}
+    >>> out = design_margins(sys, box, specs, controller=control.tf([1e-4], [1.0]), stiffness="cylinder")
+    >>> L = open_loop_tf(replace(p, k_h=replace(sys, line=None).stiffness()))[0] * 1e-4
+    >>> t = abs(complex(control.evalfr(control.feedback(L, 1), 10j)))
+    >>> bool(abs(out["stability"] - max(20 * np.log10(t), 20 * np.log10(abs(complex(
+    ...     control.evalfr(control.feedback(L, 1), 1j))))) + 20 * np.log10(1.3)) < 1e-9), out["stable"]
+    (True, True)
+    """
+    tolerance = float(nonnegative("tolerance", tolerance))
+    if stiffness == "line":
+        lo, hi = system.stiffness_range()
+    elif stiffness == "cylinder":
+        lo = hi = replace(system, line=None).stiffness()
+    else:
+        raise ValueError(f"stiffness must be 'line' or 'cylinder', got {stiffness!r}")
+    if k_s is not None:
+        system = replace(system, k_s=float(positive("k_s", k_s)))
+    box = dict(uncertainty)
+    if k_c_max is not None:
+        k_lo, k_nom, _ = box["k_c"]
+        k_top = float(positive("k_c_max", k_c_max))
+        if k_top < k_lo:
+            raise ValueError(f"k_c_max={k_c_max!r} is below the box's lower end {k_lo!r}")
+        box["k_c"] = (k_lo, min(k_nom, k_top), k_top)
+    problem = qft_problem(system, box, specs, k_h=(lo, lo, hi))
+    base = system.linear_plant()
+    cases = [dict(zip(problem.params, v, strict=True)) for v in zip(*problem.params.values(), strict=True)]
+    coefficients = [open_loop_coefficients(replace(base, **c)) for c in cases]
+    den = np.array([c.a[::-1] for c in coefficients])  # descending powers, one plant per row
+    c0 = np.array([c.c0 for c in coefficients])
+    num_g, den_g = _polynomial(controller)
+    num_f, den_f = _polynomial(prefilter) if prefilter is not None else (np.ones(1), np.ones(1))
+
+    def loop(w):
+        jw = 1j * np.asarray(w, float)
+        p = c0[:, None] / np.array([np.polyval(d, jw) for d in den])
+        return p * (np.polyval(num_g, jw) / np.polyval(den_g, jw))[None, :]
+
+    def db(x):
+        return 20.0 * np.log10(np.abs(x))
+
+    def weight(sys, w):
+        return np.array([complex(control.evalfr(sys, 1j * x)) for x in w])
+
+    w1, w2 = specs.omega, specs.omega_disturbance
+    L1, L2 = loop(w1), loop(w2)
+    t = L1 / (1.0 + L1)
+    ft = t * (np.polyval(num_f, 1j * w1) / np.polyval(den_f, 1j * w1))[None, :]
+    up, low = db(weight(specs.upper, w1)), db(weight(specs.lower, w1))
+    out = {"stability": float(np.max(db(t) - 20.0 * np.log10(specs.delta1))),
+           "sensitivity": float(np.max(db(1.0 / (1.0 + L2)) - db(weight(specs.delta2, w2))[None, :])),
+           "tracking": float(np.max(np.maximum(db(ft) - up[None, :], low[None, :] - db(ft))))}
+    worst_s = int(np.argmax(np.max(db(1.0 / (1.0 + L2)) - db(weight(specs.delta2, w2))[None, :], axis=1)))
+    stable = all(np.all(np.roots(np.polyadd(np.polymul(den_g, d), np.polymul(num_g, [c]))).real < 0)
+                 for d, c in zip(den, c0, strict=True))
+    worst = max(out.values())
+    return {**out, "worst": worst, "stable": bool(stable), "meets": bool(stable and worst <= tolerance),
+            "k_c_worst_sensitivity": float(cases[worst_s]["k_c"])}

@@ -32,6 +32,7 @@ __all__ = [
     "coefficient_ranges",
     "flow_gain",
     "flow_pressure_coefficient",
+    "holding_coefficients",
     "load_pressure_for_flow_gain",
     "null_point_coefficients",
     "steady_state_command",
@@ -426,3 +427,54 @@ def steady_state_command(valve: Valve, p_l):
     v, _, p_l = _operating_point(valve, 0.0, p_l)
     a = np.abs(p_l)
     return scalar_or_array(np.sign(p_l) * v.u_n * v.k_vinp / v.k_vp * (np.sqrt((v.dp + a) / (v.dp - a)) - 1.0))
+
+
+def holding_coefficients(valve: Valve, force, a_u) -> dict:
+    """Eqs. (11)-(12) where a force-controlled piston works: at rest, holding ``force`` against a fixed load.
+
+    A piston pressing on a block barely moves, so the valve sits near the
+    :func:`steady_state_command` of the load pressure ``p_L = force/A_u``;
+    the linearised coefficients there bound the plant set of a force-holding
+    task (Table 2's upper ``K_c`` needs full opening at maximum power, a
+    large-flow point such a piston never reaches).
+
+    Parameters
+    ----------
+    valve : Valve
+        The valve and its supply.
+    force : float
+        Force held [N], ``|force| < A_u (p_S - p_T)``.
+    a_u : float
+        Useful piston area [m^2], > 0.
+
+    Returns
+    -------
+    dict
+        ``p_l`` [Pa], ``u_sp`` [V] (the holding command), ``k_qu`` [m^3/(s V)] (Eq. 11)
+        and ``k_c`` [m^3/(s Pa)] (Eq. 12) at that point.
+
+    References
+    ----------
+    Eqs. (2)-(5), (11), (12) and Table 2 of Ledezma Perez et al. (2018).
+
+    Examples
+    --------
+    At no force the point is the null point:
+
+    >>> v = Valve(k_vp=3e-7, k_vinp=2.405e-9, omega_nv=1099.0, xi_v=0.9, p_s=7e6)
+    >>> out = holding_coefficients(v, 0.0, 1.5833e-3)
+    >>> out["u_sp"], round(out["k_c"] / null_point_coefficients(v)[1], 12)
+    (0.0, 1.0)
+
+    Holding more force takes a larger opening and a larger ``K_c``:
+
+    >>> holding_coefficients(v, 9e3, 1.5833e-3)["k_c"] > holding_coefficients(v, 4e3, 1.5833e-3)["k_c"]
+    True
+    """
+    a = float(finite("a_u", a_u))
+    if not a > 0:
+        raise ValueError(f"a_u must be positive, got {a_u!r}")
+    p_l = float(finite("force", force)) / a
+    u = float(steady_state_command(valve, p_l))
+    return {"p_l": p_l, "u_sp": u, "k_qu": float(flow_gain(valve, u, p_l)),
+            "k_c": float(flow_pressure_coefficient(valve, u, p_l))}

@@ -19,6 +19,8 @@ are :func:`control.frequency_response` and :func:`control.step_response`.
 
 from __future__ import annotations
 
+import math
+
 import control
 import numpy as np
 
@@ -30,6 +32,7 @@ __all__ = [
     "max_step_difference",
     "step_input",
     "step_metrics",
+    "step_figure_changes",
     "step_info_table",
     "step_responses_agree",
 ]
@@ -286,3 +289,43 @@ def max_bode_difference(sys_a, sys_b, omega) -> tuple[float, float]:
     h_b = np.asarray(control.frequency_response(sys_b, w).complex).ravel()
     ratio = h_a / h_b
     return float(np.max(np.abs(20.0 * np.log10(np.abs(ratio))))), float(np.max(np.abs(np.degrees(np.angle(ratio)))))
+
+
+def step_figure_changes(info, reference: str, modified: str, *, columns=("Overshoot", "SettlingTime")) -> dict:
+    """Relative change of step-response figures between two rows of a :func:`step_info_table`.
+
+    What "the time-domain specification is not affected" means for the figures
+    a specification states (overshoot, settling time): each changes by
+    ``|modified/reference - 1|``; a figure that is 0 in the reference (no
+    overshoot) has changed by 0 if it stays 0, and by ``inf`` otherwise.
+
+    Parameters
+    ----------
+    info : pandas.DataFrame
+        A :func:`step_info_table`.
+    reference, modified : str
+        Its rows to compare.
+    columns : sequence of str
+        The figures.
+
+    Returns
+    -------
+    dict
+        ``column -> relative change`` [-].
+
+    Examples
+    --------
+    >>> import pandas as pd
+    >>> info = pd.DataFrame({"Overshoot": [1.5, 2.25, 0.0, 0.0], "SettlingTime": [0.2, 0.1, 0.3, 0.33]},
+    ...                     index=["a", "a2", "b", "b2"])
+    >>> step_figure_changes(info, "a", "a2"), step_figure_changes(info, "b", "b2")["Overshoot"]
+    ({'Overshoot': 0.5, 'SettlingTime': 0.5}, 0.0)
+    """
+    for row in (reference, modified):
+        if row not in info.index:
+            raise ValueError(f"no row {row!r} in the table; rows are {', '.join(map(str, info.index))}")
+    out = {}
+    for c in columns:
+        r, m = float(info.loc[reference, c]), float(info.loc[modified, c])
+        out[c] = abs(m / r - 1.0) if r != 0 else (0.0 if m == 0 else math.inf)
+    return out
