@@ -75,6 +75,30 @@ class ForceControlDesigns:
         """Our hose prefilter ``F`` (a ``control.TransferFunction``)."""
         return self.solution.prefilter.F
 
+    def summary(self) -> dict:
+        """The numbers the notebook quotes: for each line (``ours`` = hoses, ``pipe``) and specification
+        (``sensitivity``, ``tracking``, ``step``) the worst violation (``<line>_<spec>``: dB, or fraction
+        of the step), the ``K_c`` of the pipes' worst disturbance-rejection plant (``pipe_bad_kc``), the
+        plants per template (``n_plants``), the worst excess of our design (``hose_worst``, dB) and
+        whether it met every specification (``hose_met``: "meets" or "does not meet")."""
+        out = {f"{k}_{s}": self.worst_case(line, s)["violation"] for s in ("sensitivity", "tracking", "step")
+               for k, line in {"ours": "hoses", "pipe": "pipes"}.items()}
+        design = self.solution.design
+        return {**out, "pipe_bad_kc": self.worst_case("pipes", "sensitivity")["k_c"],
+                "n_plants": self.templates["hoses"].n_plants, "hose_worst": float(np.max(design.violations)),
+                "hose_met": "meets" if design.success else "does not meet"}
+
+    def nichols_figure(self, specs: QFTSpecs, pipe_controller):
+        """Fig. 5 redrawn: both lines' bounds and nominal loops (:func:`~mechrepro.hydraulics.plots.nichols_figure`),
+        ours for the hoses and ``pipe_controller`` (Eq. 36) for the pipes, marked at the design frequencies, with
+        the ``|T| = delta_1``, 6 dB and -3 dB loci."""
+        from .plots import nichols_figure
+
+        return nichols_figure(self.templates, self.bounds, {"hoses": ("hoses: our G", self.hose_controller),
+                                                            "pipes": ("pipes: G of Eq. (36)", pipe_controller)},
+                              omega=np.geomspace(0.005, 3000, 600), omega_marks=specs.omega,
+                              mcircles=(20 * np.log10(specs.delta1), 6.0, -3.0))
+
     def worst_case(self, line: str, spec: str) -> dict:
         """The worst plant of one specification for one line (``"hoses"`` or ``"pipes"``), with its parameters
         (:func:`~mechrepro.hydraulics.qft_problem.worst_case`)."""

@@ -59,6 +59,8 @@ __all__ = [
     "reduced_model_poles",
     "reduced_tf",
     "stiffness_for_hydraulic_pole",
+    "table1_diagnosis",
+    "table1_study",
 ]
 
 
@@ -617,8 +619,8 @@ def calibrated_mechanical_poles(plant: LinearPlant, k_h_values, *, real_part: fl
     >>> p = LinearPlant(k_qu=5.6e-5, k_c=6.4e-13, k_h=1.5e7, a_u=1.5833e-3, m=13.1, f_v=100.0, k_s=9.8e7,
     ...                 omega_nv=1099.0, xi_v=0.9)
     >>> out = calibrated_mechanical_poles(p, [1.5e7, 1.5e6], real_part=-11.6, rounding=0.05, model="eq18")
-    >>> [round(x, 9) for x in out["mech_re"]], round(out["f_v"], 2)
-    [-11.6, -11.6], 303.92
+    >>> [round(float(x), 9) for x in out["mech_re"]], round(out["f_v"], 2)
+    ([-11.6, -11.6], 303.92)
     """
     k_h = positive("k_h_values", k_h_values).ravel()
     rounding = float(finite("rounding", rounding))
@@ -725,7 +727,8 @@ def reduced_model_error(plant: LinearPlant, *, w_min: float = 0.01, w_max: float
 
 
 def reduced_model_joint_search(plant: LinearPlant, *, mag_db: float, phase_deg: float, mag_tol: float,
-                               phase_tol: float, box: dict, starts=None, n_starts: int = 2, maxiter: int = 60) -> dict:
+                               phase_tol: float, box: dict | None = None, starts=None, n_starts: int = 2,
+                               maxiter: int = 60) -> dict:
     """A targeted search for inputs at which :func:`reduced_model_error` gives a printed pair *at once*.
 
     Minimises the distance ``max(|mag - mag_db|/mag_tol, |phase - phase_deg|/phase_tol)``
@@ -741,13 +744,14 @@ def reduced_model_joint_search(plant: LinearPlant, *, mag_db: float, phase_deg: 
         The printed largest differences [dB], [deg].
     mag_tol, phase_tol : float
         Their printed precision (half a unit of the last digit) [dB], [deg], > 0.
-    box : dict
+    box : dict, optional
         ``name -> (low, high)`` (searched, log-scaled) or ``name -> [values]`` (each tried), for
-        keyword arguments of :func:`reduced_model_error` (``k_h``, ``f_v``, ``k_s``, ``w_max``).
-    starts : pandas.DataFrame, optional
+        keyword arguments of :func:`reduced_model_error` (``k_h``, ``f_v``, ``k_s``, ``w_max``);
+        default: the inputs of ``starts`` (a ``SweepResult``).
+    starts : mechrepro.sweep.SweepResult or pandas.DataFrame, optional
         Sweep samples with a column per name of ``box`` and ``mag_db``, ``phase_deg`` (a
-        ``SweepResult.frame``): the ``n_starts`` closest per listed value start the search
-        (default: the centre of the box).
+        ``SweepResult`` or its ``frame``): the ``n_starts`` closest per listed value start the
+        search (default: the centre of the box).
     n_starts : int
         Starts per listed value.
     maxiter : int
@@ -776,6 +780,11 @@ def reduced_model_joint_search(plant: LinearPlant, *, mag_db: float, phase_deg: 
 
     p = _plant(plant)
     mag_tol, phase_tol = float(positive("mag_tol", mag_tol)), float(positive("phase_tol", phase_tol))
+    if box is None:  # the box of the sweep whose samples start the search
+        if not hasattr(starts, "inputs"):
+            raise ValueError("give box, or a SweepResult as starts to take its inputs as the box")
+        box = {i.name: list(i.options) if hasattr(i, "options") else (i.low, i.high) for i in starts.inputs}
+    starts = getattr(starts, "frame", starts)
     cont = {k: tuple(float(x) for x in positive(k, v)) for k, v in box.items() if isinstance(v, tuple)}
     listed = {k: list(v) for k, v in box.items() if not isinstance(v, tuple)}
     if not cont:
@@ -1003,3 +1012,103 @@ def implied_by_poles(plant: LinearPlant, k_h: float, *, hydraulic=None, mech_re=
         re = reduced_model_poles(p)["mechanical"][0].real
         out["k_h_mech"] = p.m * (finite("mech_im", mech_im) ** 2 + re**2) - p.k_s
     return out
+
+
+def table1_diagnosis(plant: LinearPlant, rows: dict, *, hydraulic: dict, mech_im: dict) -> dict:
+    """What Table 1's printed hydraulic poles and mechanical frequencies imply (:func:`implied_by_poles`, per row).
+
+    Parameters
+    ----------
+    plant : LinearPlant
+        The Appendix inputs (``k_h`` replaced per row).
+    rows : dict
+        Row label -> hydraulic stiffness [N/m]; the first row is the reference for the single-row results.
+    hydraulic : dict
+        Row label -> printed hydraulic pole [1/s].
+    mech_im : dict
+        Row label -> the interval (low, high) a printed imaginary part stands for [rad/s].
+
+    Returns
+    -------
+    dict
+        ``implied_lo``, ``implied_hi``: the smallest and largest ratio of the stiffness each printed
+        hydraulic pole needs to the row's label [-]; ``pole_factor``: printed over computed pole of
+        the first row [-]; ``kc_needed`` [m^3/(s Pa)] and ``au_needed`` [m^2]: the ``K_c`` or the
+        area that factor needs with the other inputs as printed; ``kh_im_lo``, ``kh_im_hi`` [N/m]:
+        the stiffness range the first row's imaginary part allows.
+
+    References
+    ----------
+    Eqs. (16), (18) and Table 1 of Ledezma Perez et al. (2018).
+
+    Examples
+    --------
+    >>> p = LinearPlant(k_qu=5.6e-5, k_c=6.4e-13, k_h=1.5e7, a_u=1.5833e-3, m=13.1, f_v=100.0, k_s=9.8e7,
+    ...                 omega_nv=1099.0, xi_v=0.9)
+    >>> pole = replace(p, k_h=1.5e7).hydraulic_pole
+    >>> d = table1_diagnosis(p, {"1": 1.5e7}, hydraulic={"1": pole / 2}, mech_im={"1": (2930.0, 2940.0)})
+    >>> round(d["pole_factor"], 12), round(d["kc_needed"] / p.k_c, 12)
+    (0.5, 0.5)
+    """
+    if not rows:
+        raise ValueError("rows needs at least one row label -> stiffness")
+    missing = [k for k in rows if k not in hydraulic or k not in mech_im]
+    if missing:
+        raise ValueError(f"no printed hydraulic pole or imaginary part for rows {missing}")
+    p = _plant(plant)
+    imp = {k: implied_by_poles(p, kh, hydraulic=hydraulic[k], mech_im=np.asarray(mech_im[k], float))
+           for k, kh in rows.items()}
+    first = next(iter(rows))
+    scale = imp[first]["scale"]
+    return {"implied_lo": min(imp[k]["k_h"] / rows[k] for k in rows),
+            "implied_hi": max(imp[k]["k_h"] / rows[k] for k in rows),
+            "pole_factor": scale, "kc_needed": p.k_c * scale, "au_needed": p.a_u / math.sqrt(scale),
+            "kh_im_lo": float(np.min(imp[first]["k_h_mech"])), "kh_im_hi": float(np.max(imp[first]["k_h_mech"]))}
+
+
+def table1_study(plant: LinearPlant, k_hn: float, *, real_part: float, real_part_rounding: float = 0.0,
+                 k_h_rounding: float = 0.0, fractions=(1.0, 0.1, 0.01)) -> dict:
+    """Table 1 recomputed, with the unprinted friction calibrated on the first row's mechanical real part.
+
+    Parameters
+    ----------
+    plant : LinearPlant
+        The Appendix inputs (``k_h``, ``f_v`` replaced).
+    k_hn : float
+        The nominal stiffness ``K_Hn`` [N/m]; the rows are ``fractions`` of it.
+    real_part, real_part_rounding : float
+        The first row's printed mechanical real part and half a unit of its last digit [1/s].
+    k_h_rounding : float
+        Relative rounding of ``K_Hn`` (for each column's ``_bound``, :func:`pole_table`).
+    fractions : sequence of float
+        The rows, as fractions of ``K_Hn``.
+
+    Returns
+    -------
+    dict
+        ``rows``: label (the fraction as printed, e.g. ``"0.1"``) -> stiffness [N/m];
+        ``calibration``: ``"eq16"`` / ``"eq18"`` -> :func:`calibrated_mechanical_poles`;
+        ``poles``: :func:`pole_table` with the friction fitted on the roots of Eq. (16);
+        ``structure``: :func:`pole_structure` at that friction (Eq. 16's roots).
+
+    References
+    ----------
+    Eqs. (16), (18) and Table 1 of Ledezma Perez et al. (2018).
+
+    Examples
+    --------
+    >>> p = LinearPlant(k_qu=5.6e-5, k_c=6.4e-13, k_h=1.5e7, a_u=1.5833e-3, m=13.1, f_v=100.0, k_s=9.8e7,
+    ...                 omega_nv=1099.0, xi_v=0.9)
+    >>> out = table1_study(p, 1.5e7, real_part=-11.6)
+    >>> list(out["rows"]), round(float(out["poles"]["mech_re_16"].iloc[0]), 9), out["structure"]["dominant"]
+    (['1', '0.1', '0.01'], -11.6, True)
+    """
+    k_hn = float(positive("k_hn", k_hn))
+    rows = {f"{float(f):g}": float(f) * k_hn for f in positive("fractions", fractions).ravel()}
+    p = replace(_plant(plant), k_h=k_hn)
+    cal = {m: calibrated_mechanical_poles(p, list(rows.values()), real_part=real_part, rounding=real_part_rounding,
+                                          model=m) for m in ("eq16", "eq18")}
+    f_v = cal["eq16"]["f_v"]
+    return {"rows": rows, "calibration": cal,
+            "poles": pole_table(replace(p, f_v=f_v), list(rows.values()), k_h_rounding=k_h_rounding),
+            "structure": pole_structure(p, list(rows.values()), f_v=f_v, model="eq16")}

@@ -26,6 +26,7 @@ doi:10.5545/sv-jme.2018.5339, Sec. 4, Eqs. (16), (29)-(37), Table 2.
 
 from __future__ import annotations
 
+import math
 import os
 from collections.abc import Callable, Mapping
 from dataclasses import dataclass, replace
@@ -54,6 +55,7 @@ __all__ = [
     "read_design_frequencies",
     "read_transfer_functions",
     "table2_box",
+    "tracking_limits",
     "uncertain_plant",
     "verification_table",
     "worst_case",
@@ -683,3 +685,79 @@ def design_margins(system: HydraulicSystem, uncertainty: Mapping[str, tuple], sp
     worst = max(out.values())
     return {**out, "worst": worst, "stable": bool(stable), "meets": bool(stable and worst <= tolerance),
             "k_c_worst_sensitivity": float(cases[worst_s]["k_c"])}
+
+
+def tracking_limits(transfer_functions: Mapping, *, overshoot_max: float, readings=("step", "figures"),
+                    t=None) -> dict:
+    """The time-domain content of the tracking limits of Eqs. (29)-(30), as printed and as their second-order parts.
+
+    Sec. 4 converts time-domain limits (settling times, overshoot) into the
+    second-order models of Eqs. (29)-(30) and then adds a zero and a pole that
+    "relax the requirements ... without affecting the responses in the time
+    domain". This measures both forms (:func:`mechrepro.signal.step_info_table`,
+    1 % band) and how much the added zero and pole change them.
+
+    Parameters
+    ----------
+    transfer_functions : mapping
+        Holds ``tr_upper``, ``tr_lower`` (as printed) and ``tr_upper_2nd``, ``tr_lower_2nd``
+        (their second-order parts), as :func:`read_transfer_functions` returns them.
+    overshoot_max : float
+        The upper limit's "maximum overshoot" [%], a bound.
+    readings : (str, str)
+        Names of the two measures of "affecting the responses": the largest difference
+        of the step responses (fraction of the step), and the relative change of the
+        figures the specifications state (:func:`mechrepro.signal.step_figure_changes`).
+    t : array_like, optional
+        Times of the step responses [s] (default 0 to 1 s, 5001 points).
+
+    Returns
+    -------
+    dict
+        ``info``: the step-info table; ``upper_settling``, ``lower_settling`` [s] and
+        ``upper_overshoot_within`` (bool: at most ``overshoot_max``), each ``{"as printed": ...,
+        "its second-order part": ...}``; ``lower_no_overshoot`` (bool); ``relax``: ``reading ->
+        values`` (for :func:`mechrepro.sweep.within_threshold_of`); ``zeta_upper`` [-], the damping
+        of the upper limit's second-order part (NaN if it is not of second order), and ``zeta_for_overshoot`` [-], the damping whose
+        overshoot is ``overshoot_max``.
+
+    References
+    ----------
+    Sec. 4, Eqs. (29)-(30) of Ledezma Perez et al. (2018).
+
+    Examples
+    --------
+    >>> s = control.tf("s")
+    >>> lim = tracking_limits({"tr_upper": 1 / (0.1 * s + 1), "tr_upper_2nd": 1 / (0.1 * s + 1),
+    ...                        "tr_lower": 1 / (0.2 * s + 1), "tr_lower_2nd": 1 / (0.2 * s + 1)}, overshoot_max=1.0)
+    >>> lim["upper_overshoot_within"]["as printed"], max(lim["relax"]["step"]), round(lim["zeta_for_overshoot"], 3)
+    (True, 0.0, 0.826)
+    """
+    from ..signal.steps import max_step_difference, step_figure_changes, step_info_table
+
+    names = ("tr_upper", "tr_lower", "tr_upper_2nd", "tr_lower_2nd")
+    missing = [n for n in names if n not in transfer_functions]
+    if missing:
+        raise ValueError(f"transfer_functions: no {', '.join(missing)}")
+    if len(readings) != 2:
+        raise ValueError(f"readings must name the two measures, got {readings!r}")
+    overshoot_max = float(nonnegative("overshoot_max", overshoot_max))
+    t = np.linspace(0.0, 1.0, 5001) if t is None else np.asarray(t, float)
+    tf = transfer_functions
+    info = step_info_table({n: tf[n] for n in names}, t=t, threshold=0.01)
+
+    def both(column, f=float):
+        return {"as printed": f(info.loc[f"tr_{column[0]}", column[1]]),
+                "its second-order part": f(info.loc[f"tr_{column[0]}_2nd", column[1]])}
+
+    den = np.ravel(control.tfdata(tf["tr_upper_2nd"])[1][0][0])
+    log_os = math.log(overshoot_max / 100.0) if overshoot_max > 0 else -math.inf
+    return {"info": info, "upper_settling": both(("upper", "SettlingTime")),
+            "lower_settling": both(("lower", "SettlingTime")),
+            "upper_overshoot_within": both(("upper", "Overshoot"), lambda x: bool(x <= overshoot_max)),
+            "lower_no_overshoot": bool(info.loc["tr_lower", "Overshoot"] < 1e-9),
+            "relax": {readings[0]: [max_step_difference(tf[f"tr_{n}_2nd"], tf[f"tr_{n}"], t) for n in ("upper", "lower")],
+                      readings[1]: [x for n in ("upper", "lower")
+                                    for x in step_figure_changes(info, f"tr_{n}_2nd", f"tr_{n}").values()]},
+            "zeta_upper": float(den[1] / (2 * math.sqrt(den[2] * den[0]))) if den.size == 3 else math.nan,
+            "zeta_for_overshoot": -log_os / math.hypot(math.pi, log_os) if math.isfinite(log_os) else 1.0}

@@ -24,10 +24,12 @@ from dataclasses import replace
 import numpy as np
 
 from ..validation import nonnegative, positive, scalar_or_array
-from .stiffness import Hose, hose_length_for_stiffness, stiffness_for_hose_length
+from .stiffness import (Hose, fluid_modulus_for_stiffness, hose_eps_for_stiffness, hose_length_for_stiffness,
+                        stiffness_for_hose_length)
 from .system import HydraulicSystem
 
-__all__ = ["design_tradeoff", "hose_sizing_study", "proportional_gain_for_stiffness", "required_stiffness"]
+__all__ = ["design_tradeoff", "hose_inputs_for_stiffness", "hose_sizing_study", "proportional_gain_for_stiffness",
+           "required_stiffness"]
 
 
 def _system(system) -> HydraulicSystem:
@@ -235,3 +237,43 @@ def hose_sizing_study(system: HydraulicSystem, *, beta_0: float, eps: float, tar
             "lower_kh_longer": bool(np.all(np.diff(lengths) < 0)),
             "more_expansion_shorter": bool(np.all(np.diff(by_e) < 0))}
 
+
+
+def hose_inputs_for_stiffness(system: HydraulicSystem, k_h: float) -> dict:
+    """What the unprinted inputs of Eq. (28) must be for the system's hose to give ``k_h``, one at a time.
+
+    Parameters
+    ----------
+    system : HydraulicSystem
+        The rig with its hose (length, diameter, expansion, slope ``eps``) and fluid.
+    k_h : float
+        Target stiffness [N/m] (e.g. the printed one).
+
+    Returns
+    -------
+    dict
+        ``eps_at_beta0`` [m^3/(m Pa)]: the slope ``dE/dp`` that gives ``k_h`` at the fluid's ``beta_0``;
+        ``beta0_for_cat`` [Pa]: the ``beta_0`` that gives it at the hose's ``eps``;
+        ``l_fixed_eps`` [m]: the length needed by a hose of twice the expansion at the same slope;
+        ``beta_ho_ss`` [Pa]: the static hose modulus of Eq. (27).
+
+    References
+    ----------
+    Eqs. (24)-(28) of Ledezma Perez et al. (2018).
+
+    Examples
+    --------
+    >>> import pathlib, mechrepro
+    >>> from mechrepro.hydraulics import system_from_tables
+    >>> sys = system_from_tables(pathlib.Path(mechrepro.__file__).parents[2] / "data" / "01-hydraulic-force-control")
+    >>> out = hose_inputs_for_stiffness(sys, sys.stiffness())
+    >>> round(out["beta0_for_cat"] / sys.fluid.beta_0, 6), round(out["eps_at_beta0"] / sys.line.eps, 6)
+    (1.0, 1.0)
+    """
+    system, hose = _hose_system(system)
+    k_h = float(positive("k_h", k_h))
+    twice = replace(hose, expansion=2 * hose.expansion)
+    return {"eps_at_beta0": float(hose_eps_for_stiffness(k_h, hose, system.cylinder, system.fluid)),
+            "beta0_for_cat": float(fluid_modulus_for_stiffness(k_h, hose, system.cylinder)),
+            "l_fixed_eps": float(hose_length_for_stiffness(k_h, twice, system.cylinder, system.fluid)),
+            "beta_ho_ss": float(hose.static_bulk_modulus)}

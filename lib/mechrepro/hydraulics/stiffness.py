@@ -57,6 +57,7 @@ __all__ = [
     "hose_static_bulk_modulus",
     "hydraulic_stiffness",
     "line_volume",
+    "next_hose_size",
     "stiffness_for_hose_length",
     "stiffness_max",
     "stiffness_min",
@@ -746,3 +747,45 @@ def fluid_modulus_for_stiffness(k_h, hose: Hose, cylinder: Cylinder):
     if np.any(np.asarray(beta_e) >= beta_ho):
         raise ValueError(f"k_h={k_h!r} needs beta_e={beta_e!r} >= the hose's modulus {beta_ho!r}")
     return scalar_or_array(1.0 / (1.0 / np.asarray(beta_e) - 1.0 / beta_ho))
+
+
+def next_hose_size(sizes, d):
+    """The smallest commercial hose whose bore is at least ``d`` (Sec. 3.3: the size after Eq. 22).
+
+    Parameters
+    ----------
+    sizes : path or pandas.DataFrame
+        ``hose_sizes.csv`` (or a data folder holding it): columns ``dash`` and ``inside_diameter_mm``.
+    d : float
+        Required bore [m] (:func:`hose_diameter`).
+
+    Returns
+    -------
+    pandas.Series
+        The chosen row (``dash``, ``inside_diameter_mm``, ...).
+
+    Raises
+    ------
+    ValueError
+        For a missing column, or no size large enough.
+
+    Examples
+    --------
+    >>> import pandas as pd
+    >>> t = pd.DataFrame({"dash": [-6, -8], "inside_diameter_mm": [9.5, 12.7]})
+    >>> int(next_hose_size(t, 0.01009)["dash"])
+    -8
+    """
+    import pandas as pd
+    from pathlib import Path
+
+    if not isinstance(sizes, pd.DataFrame):
+        path = Path(sizes)
+        sizes = pd.read_csv(path / "hose_sizes.csv" if path.is_dir() else path)
+    if not {"dash", "inside_diameter_mm"} <= set(sizes.columns):
+        raise ValueError("sizes needs columns dash and inside_diameter_mm")
+    d_mm = 1e3 * float(positive("d", d))
+    big = sizes[sizes["inside_diameter_mm"].astype(float) >= d_mm].sort_values("inside_diameter_mm")
+    if big.empty:
+        raise ValueError(f"no hose size has a bore of at least {d_mm:.2f} mm")
+    return big.iloc[0]
