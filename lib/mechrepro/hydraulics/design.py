@@ -75,18 +75,21 @@ class ForceControlDesigns:
         """Our hose prefilter ``F`` (a ``control.TransferFunction``)."""
         return self.solution.prefilter.F
 
-    def summary(self) -> dict:
+    def summary(self, k_c0: float | None = None) -> dict:
         """The numbers the notebook quotes: for each line (``ours`` = hoses, ``pipe``) and specification
         (``sensitivity``, ``tracking``, ``step``) the worst violation (``<line>_<spec>``: dB, or fraction
-        of the step), the ``K_c`` of the pipes' worst disturbance-rejection plant (``pipe_bad_kc``), the
-        plants per template (``n_plants``), the worst excess of our design (``hose_worst``, dB) and
-        whether it met every specification (``hose_met``: "meets" or "does not meet")."""
+        of the step), the ``K_c`` of the pipes' worst disturbance-rejection plant (``pipe_bad_kc``; with
+        ``k_c0`` [m^3/(s Pa)], the null-point value, also ``kc_ratio``, their ratio), the plants per
+        template (``n_plants``), the worst excess of our design (``hose_worst``, dB) and whether it met
+        every specification (``hose_met``: "meets" or "does not meet")."""
         out = {f"{k}_{s}": self.worst_case(line, s)["violation"] for s in ("sensitivity", "tracking", "step")
                for k, line in {"ours": "hoses", "pipe": "pipes"}.items()}
         design = self.solution.design
         return {**out, "pipe_bad_kc": self.worst_case("pipes", "sensitivity")["k_c"],
                 "n_plants": self.templates["hoses"].n_plants, "hose_worst": float(np.max(design.violations)),
-                "hose_met": "meets" if design.success else "does not meet"}
+                "hose_met": "meets" if design.success else "does not meet",
+                **({} if k_c0 is None else {"kc_ratio": self.worst_case("pipes", "sensitivity")["k_c"]
+                                            / float(positive("k_c0", k_c0))})}
 
     def nichols_figure(self, specs: QFTSpecs, pipe_controller):
         """Fig. 5 redrawn: both lines' bounds and nominal loops (:func:`~mechrepro.hydraulics.plots.nichols_figure`),

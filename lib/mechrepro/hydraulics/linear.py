@@ -137,13 +137,17 @@ class OpenLoopCoefficients:
     c0: float
 
 
-def open_loop_coefficients(plant: LinearPlant) -> OpenLoopCoefficients:
+def open_loop_coefficients(plant: LinearPlant, **arrays) -> OpenLoopCoefficients:
     """The coefficients a0..a5, b0..b4 and c0 of Eq. (16), exactly as printed.
 
     Parameters
     ----------
     plant : LinearPlant
         The inputs of Eq. (16).
+    **arrays : array_like
+        Optional arrays replacing fields of ``plant`` (names of :class:`LinearPlant`), to
+        evaluate many plants at once (a QFT grid); every coefficient is then an array.
+        They must be finite and in the fields' ranges.
 
     Returns
     -------
@@ -163,7 +167,20 @@ def open_loop_coefficients(plant: LinearPlant) -> OpenLoopCoefficients:
     1.0
     """
     p = _plant(plant)
-    kq, kc, kh, a, m, f, ks, w, xi = p.k_qu, p.k_c, p.k_h, p.a_u, p.m, p.f_v, p.k_s, p.omega_nv, p.xi_v
+    fields = ("k_qu", "k_c", "k_h", "a_u", "m", "f_v", "k_s", "omega_nv", "xi_v")
+    unknown = sorted(set(arrays) - set(fields))
+    if unknown:
+        raise ValueError(f"unknown LinearPlant field(s) {', '.join(unknown)}")
+    v = {}
+    for name in fields:
+        if name in arrays:
+            x = finite(name, arrays[name])
+            if np.any(x < 0) or (name not in ("k_c", "f_v") and np.any(x == 0)):
+                raise ValueError(f"{name} out of range (must be {'>= 0' if name in ('k_c', 'f_v') else '> 0'})")
+            v[name] = x
+        else:
+            v[name] = getattr(p, name)
+    kq, kc, kh, a, m, f, ks, w, xi = (v[n] for n in fields)
     a2, z, w2, ck = a * a, 2.0 * xi * w, w * w, kc * kh
     coef_a = (
         w2 * ck * ks,
@@ -727,8 +744,8 @@ def reduced_model_error(plant: LinearPlant, *, w_min: float = 0.01, w_max: float
 
 
 def reduced_model_joint_search(plant: LinearPlant, *, mag_db: float, phase_deg: float, mag_tol: float,
-                               phase_tol: float, box: dict | None = None, starts=None, n_starts: int = 2,
-                               maxiter: int = 60) -> dict:
+                               phase_tol: float, box: dict | None = None, starts=None, n_starts: int = 1,
+                               maxiter: int = 40) -> dict:
     """A targeted search for inputs at which :func:`reduced_model_error` gives a printed pair *at once*.
 
     Minimises the distance ``max(|mag - mag_db|/mag_tol, |phase - phase_deg|/phase_tol)``

@@ -653,38 +653,46 @@ def design_margins(system: HydraulicSystem, uncertainty: Mapping[str, tuple], sp
         box["k_c"] = (k_lo, min(k_nom, k_top), k_top)
     problem = qft_problem(system, box, specs, k_h=(lo, lo, hi))
     base = system.linear_plant()
-    cases = [dict(zip(problem.params, v, strict=True)) for v in zip(*problem.params.values(), strict=True)]
-    coefficients = [open_loop_coefficients(replace(base, **c)) for c in cases]
-    den = np.array([c.a[::-1] for c in coefficients])  # descending powers, one plant per row
-    c0 = np.array([c.c0 for c in coefficients])
+    grid = {k: np.asarray(v, float) for k, v in problem.params.items()}
+    coef = open_loop_coefficients(replace(base, **{k: float(v[0]) for k, v in grid.items()}), **grid)
+    den = np.stack(np.broadcast_arrays(*coef.a[::-1]), axis=1)  # descending powers, one plant per row
+    c0 = np.broadcast_to(np.asarray(coef.c0, float), den.shape[:1])
     num_g, den_g = _polynomial(controller)
     num_f, den_f = _polynomial(prefilter) if prefilter is not None else (np.ones(1), np.ones(1))
 
-    def loop(w):
+    def at(poly, w):  # rows of polynomials (descending powers) at j w
         jw = 1j * np.asarray(w, float)
-        p = c0[:, None] / np.array([np.polyval(d, jw) for d in den])
-        return p * (np.polyval(num_g, jw) / np.polyval(den_g, jw))[None, :]
+        return np.stack([np.polyval(c, jw) for c in poly], axis=0) if poly.ndim == 2 else np.polyval(poly, jw)
+
+    def loop(w):
+        return c0[:, None] / at(den, w) * (at(num_g, w) / at(den_g, w))[None, :]
 
     def db(x):
         return 20.0 * np.log10(np.abs(x))
 
     def weight(sys, w):
-        return np.array([complex(control.evalfr(sys, 1j * x)) for x in w])
+        n, d = _polynomial(sys)
+        return at(n, w) / at(d, w)
 
     w1, w2 = specs.omega, specs.omega_disturbance
     L1, L2 = loop(w1), loop(w2)
     t = L1 / (1.0 + L1)
-    ft = t * (np.polyval(num_f, 1j * w1) / np.polyval(den_f, 1j * w1))[None, :]
+    ft = t * (at(num_f, w1) / at(den_f, w1))[None, :]
     up, low = db(weight(specs.upper, w1)), db(weight(specs.lower, w1))
-    out = {"stability": float(np.max(db(t) - 20.0 * np.log10(specs.delta1))),
-           "sensitivity": float(np.max(db(1.0 / (1.0 + L2)) - db(weight(specs.delta2, w2))[None, :])),
+    sens = db(1.0 / (1.0 + L2)) - db(weight(specs.delta2, w2))[None, :]
+    out = {"stability": float(np.max(db(t) - 20.0 * np.log10(specs.delta1))), "sensitivity": float(np.max(sens)),
            "tracking": float(np.max(np.maximum(db(ft) - up[None, :], low[None, :] - db(ft))))}
-    worst_s = int(np.argmax(np.max(db(1.0 / (1.0 + L2)) - db(weight(specs.delta2, w2))[None, :], axis=1)))
-    stable = all(np.all(np.roots(np.polyadd(np.polymul(den_g, d), np.polymul(num_g, [c]))).real < 0)
-                 for d, c in zip(den, c0, strict=True))
+    # closed-loop characteristic polynomials den_G D + num_G c0, all plants at once (companion matrices)
+    char = np.array([np.polyadd(np.polymul(den_g, d), np.polymul(num_g, [c])) for d, c in zip(den, c0, strict=True)])
+    char = char / char[:, :1]
+    n = char.shape[1] - 1
+    companion = np.zeros((len(char), n, n))
+    companion[:, 0, :] = -char[:, 1:]
+    companion[:, np.arange(1, n), np.arange(n - 1)] = 1.0
+    stable = bool(np.all(np.linalg.eigvals(companion).real < 0))
     worst = max(out.values())
-    return {**out, "worst": worst, "stable": bool(stable), "meets": bool(stable and worst <= tolerance),
-            "k_c_worst_sensitivity": float(cases[worst_s]["k_c"])}
+    return {**out, "worst": worst, "stable": stable, "meets": bool(stable and worst <= tolerance),
+            "k_c_worst_sensitivity": float(grid["k_c"][int(np.argmax(np.max(sens, axis=1)))])}
 
 
 def tracking_limits(transfer_functions: Mapping, *, overshoot_max: float, readings=("step", "figures"),

@@ -29,7 +29,7 @@ from .stiffness import (Hose, fluid_modulus_for_stiffness, hose_eps_for_stiffnes
 from .system import HydraulicSystem
 
 __all__ = ["design_tradeoff", "hose_inputs_for_stiffness", "hose_sizing_study", "proportional_gain_for_stiffness",
-           "required_stiffness"]
+           "proportional_gain_readings", "required_stiffness"]
 
 
 def _system(system) -> HydraulicSystem:
@@ -122,6 +122,50 @@ def proportional_gain_for_stiffness(system: HydraulicSystem, k_h, *, tau_d: floa
     a_u = s.cylinder.a_u
     k_eq = s.k_s * k_h / (s.k_s + k_h)
     return scalar_or_array((a_u**2 / (tau * k_eq) - k_c0) / (a_u * k_qu0))
+
+
+def proportional_gain_readings(systems: dict, k_h: float, *, tau_d: float, k_h_rounding: float = 0.0) -> dict:
+    """Eq. (21) inverted (:func:`proportional_gain_for_stiffness`) for several readings of the system, with the
+    change the rounding of a printed stiffness causes.
+
+    Parameters
+    ----------
+    systems : dict
+        Reading -> :class:`HydraulicSystem` (e.g. the design ``K_S`` and the Appendix's load cell).
+    k_h : float
+        The stiffness [N/m] (e.g. the printed one).
+    tau_d : float
+        Desired time constant [s].
+    k_h_rounding : float
+        Half a unit of the last printed digit of ``k_h`` [N/m], >= 0.
+
+    Returns
+    -------
+    dict
+        ``values``: reading -> ``K_p`` [V/N]; ``bounds``: reading -> ``|K_p(k_h + r) - K_p(k_h - r)| / 2`` [V/N].
+
+    References
+    ----------
+    Eq. (21) and Sec. 3.3 of Ledezma Perez et al. (2018).
+
+    Examples
+    --------
+    >>> import pathlib, mechrepro
+    >>> from mechrepro.hydraulics import system_from_tables
+    >>> sys = system_from_tables(pathlib.Path(mechrepro.__file__).parents[2] / "data" / "01-hydraulic-force-control")
+    >>> out = proportional_gain_readings({"design": sys}, 2.24e6, tau_d=0.05, k_h_rounding=5e3)
+    >>> round(out["values"]["design"] * 1e4, 3), out["bounds"]["design"] > 0
+    (2.729, True)
+    """
+    if not systems:
+        raise ValueError("systems needs at least one reading -> HydraulicSystem")
+    k_h, r = float(positive("k_h", k_h)), float(nonnegative("k_h_rounding", k_h_rounding))
+    if r >= k_h:
+        raise ValueError(f"k_h_rounding must be below k_h, got {k_h_rounding!r}")
+    gain = {name: (lambda k, s=sys: float(proportional_gain_for_stiffness(s, k, tau_d=tau_d)))
+            for name, sys in systems.items()}
+    return {"values": {n: g(k_h) for n, g in gain.items()},
+            "bounds": {n: abs(g(k_h + r) - g(k_h - r)) / 2 for n, g in gain.items()}}
 
 
 def _hose_system(system) -> tuple[HydraulicSystem, Hose]:
