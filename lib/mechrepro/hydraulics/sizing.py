@@ -24,10 +24,12 @@ from dataclasses import replace
 import numpy as np
 
 from ..validation import nonnegative, positive, scalar_or_array
-from .stiffness import Hose, hose_length_for_stiffness, stiffness_for_hose_length
+from .stiffness import (Hose, fluid_modulus_for_stiffness, hose_eps_for_stiffness, hose_length_for_stiffness,
+                        stiffness_for_hose_length)
 from .system import HydraulicSystem
 
-__all__ = ["design_tradeoff", "hose_sizing_study", "proportional_gain_for_stiffness", "required_stiffness"]
+__all__ = ["design_tradeoff", "hose_inputs_for_stiffness", "hose_sizing_study", "proportional_gain_for_stiffness",
+           "proportional_gain_readings", "required_stiffness"]
 
 
 def _system(system) -> HydraulicSystem:
@@ -120,6 +122,50 @@ def proportional_gain_for_stiffness(system: HydraulicSystem, k_h, *, tau_d: floa
     a_u = s.cylinder.a_u
     k_eq = s.k_s * k_h / (s.k_s + k_h)
     return scalar_or_array((a_u**2 / (tau * k_eq) - k_c0) / (a_u * k_qu0))
+
+
+def proportional_gain_readings(systems: dict, k_h: float, *, tau_d: float, k_h_rounding: float = 0.0) -> dict:
+    """Eq. (21) inverted (:func:`proportional_gain_for_stiffness`) for several readings of the system, with the
+    change the rounding of a printed stiffness causes.
+
+    Parameters
+    ----------
+    systems : dict
+        Reading -> :class:`HydraulicSystem` (e.g. the design ``K_S`` and the Appendix's load cell).
+    k_h : float
+        The stiffness [N/m] (e.g. the printed one).
+    tau_d : float
+        Desired time constant [s].
+    k_h_rounding : float
+        Half a unit of the last printed digit of ``k_h`` [N/m], >= 0.
+
+    Returns
+    -------
+    dict
+        ``values``: reading -> ``K_p`` [V/N]; ``bounds``: reading -> ``|K_p(k_h + r) - K_p(k_h - r)| / 2`` [V/N].
+
+    References
+    ----------
+    Eq. (21) and Sec. 3.3 of Ledezma Perez et al. (2018).
+
+    Examples
+    --------
+    >>> import pathlib, mechrepro
+    >>> from mechrepro.hydraulics import system_from_tables
+    >>> sys = system_from_tables(pathlib.Path(mechrepro.__file__).parents[2] / "data" / "01-hydraulic-force-control")
+    >>> out = proportional_gain_readings({"design": sys}, 2.24e6, tau_d=0.05, k_h_rounding=5e3)
+    >>> round(out["values"]["design"] * 1e4, 3), out["bounds"]["design"] > 0
+    (2.729, True)
+    """
+    if not systems:
+        raise ValueError("systems needs at least one reading -> HydraulicSystem")
+    k_h, r = float(positive("k_h", k_h)), float(nonnegative("k_h_rounding", k_h_rounding))
+    if r >= k_h:
+        raise ValueError(f"k_h_rounding must be below k_h, got {k_h_rounding!r}")
+    gain = {name: (lambda k, s=sys: float(proportional_gain_for_stiffness(s, k, tau_d=tau_d)))
+            for name, sys in systems.items()}
+    return {"values": {n: g(k_h) for n, g in gain.items()},
+            "bounds": {n: abs(g(k_h + r) - g(k_h - r)) / 2 for n, g in gain.items()}}
 
 
 def _hose_system(system) -> tuple[HydraulicSystem, Hose]:
@@ -235,3 +281,43 @@ def hose_sizing_study(system: HydraulicSystem, *, beta_0: float, eps: float, tar
             "lower_kh_longer": bool(np.all(np.diff(lengths) < 0)),
             "more_expansion_shorter": bool(np.all(np.diff(by_e) < 0))}
 
+
+
+def hose_inputs_for_stiffness(system: HydraulicSystem, k_h: float) -> dict:
+    """What the unprinted inputs of Eq. (28) must be for the system's hose to give ``k_h``, one at a time.
+
+    Parameters
+    ----------
+    system : HydraulicSystem
+        The rig with its hose (length, diameter, expansion, slope ``eps``) and fluid.
+    k_h : float
+        Target stiffness [N/m] (e.g. the printed one).
+
+    Returns
+    -------
+    dict
+        ``eps_at_beta0`` [m^3/(m Pa)]: the slope ``dE/dp`` that gives ``k_h`` at the fluid's ``beta_0``;
+        ``beta0_for_cat`` [Pa]: the ``beta_0`` that gives it at the hose's ``eps``;
+        ``l_fixed_eps`` [m]: the length needed by a hose of twice the expansion at the same slope;
+        ``beta_ho_ss`` [Pa]: the static hose modulus of Eq. (27).
+
+    References
+    ----------
+    Eqs. (24)-(28) of Ledezma Perez et al. (2018).
+
+    Examples
+    --------
+    >>> import pathlib, mechrepro
+    >>> from mechrepro.hydraulics import system_from_tables
+    >>> sys = system_from_tables(pathlib.Path(mechrepro.__file__).parents[2] / "data" / "01-hydraulic-force-control")
+    >>> out = hose_inputs_for_stiffness(sys, sys.stiffness())
+    >>> round(out["beta0_for_cat"] / sys.fluid.beta_0, 6), round(out["eps_at_beta0"] / sys.line.eps, 6)
+    (1.0, 1.0)
+    """
+    system, hose = _hose_system(system)
+    k_h = float(positive("k_h", k_h))
+    twice = replace(hose, expansion=2 * hose.expansion)
+    return {"eps_at_beta0": float(hose_eps_for_stiffness(k_h, hose, system.cylinder, system.fluid)),
+            "beta0_for_cat": float(fluid_modulus_for_stiffness(k_h, hose, system.cylinder)),
+            "l_fixed_eps": float(hose_length_for_stiffness(k_h, twice, system.cylinder, system.fluid)),
+            "beta_ho_ss": float(hose.static_bulk_modulus)}
