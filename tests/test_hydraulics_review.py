@@ -9,7 +9,6 @@ import control
 import numpy as np
 import pandas as pd
 import pytest
-
 from mechrepro import hydraulics as h
 from mechrepro import signal as sg
 from mechrepro.sweep import within_threshold_of
@@ -221,3 +220,16 @@ def test_scenario_from_appendix_and_study_inputs(pipes):
     assert h.step_response_study(pipes, sc, delay=0.0, **kw) == base
     end = h.step_response_study(pipes, sc, x_p0=0.24, **kw)  # stiffer chambers near the stroke end
     assert end["settling_time"] != base["settling_time"]
+
+
+def test_valve_inputs_span_the_printed_digit_and_table2():
+    valve = h.system_from_tables(DATA, line="pipe", k_s=2e7, f_v=100.0).valve
+    box = {"omega_nv": (0.8 * valve.omega_nv, valve.omega_nv, 1.2 * valve.omega_nv),
+           "xi_v": (0.8 * valve.xi_v, valve.xi_v, 1.2 * valve.xi_v)}
+    k_vp, w, xi = h.valve_inputs(valve, box)
+    # every K_vp of the range prints as Table 3's one-digit value, and none outside it would
+    assert f"{k_vp.low * (1 + 1e-9):.0e}" == f"{valve.k_vp:.0e}" == f"{k_vp.high * (1 - 1e-9):.0e}"
+    assert k_vp.central == valve.k_vp and (w.low, w.high) == (box["omega_nv"][0], box["omega_nv"][2])
+    assert xi.central == valve.xi_v
+    with pytest.raises(ValueError, match="xi_v"):
+        h.valve_inputs(valve, {"omega_nv": box["omega_nv"]})

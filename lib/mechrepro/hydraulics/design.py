@@ -36,8 +36,8 @@ import numpy as np
 
 from .. import qft
 from ..signal.steps import step_metrics
-from .linear import LinearPlant, open_loop_tf
 from ..validation import positive
+from .linear import LinearPlant, open_loop_tf
 from .qft_problem import QFTSpecs, qft_problem, worst_case
 from .system import HydraulicSystem
 

@@ -40,6 +40,7 @@ import pandas as pd
 from ..validation import nonnegative, positive
 from .linear import LinearPlant, open_loop_coefficients, open_loop_tf
 from .system import HydraulicSystem
+from .valve import Valve
 
 __all__ = [
     "UNCERTAIN_PARAMETERS",
@@ -57,6 +58,7 @@ __all__ = [
     "table2_box",
     "tracking_limits",
     "uncertain_plant",
+    "valve_inputs",
     "verification_table",
     "worst_case",
 ]
@@ -92,6 +94,52 @@ def table2_box(published: Callable[[str], float]) -> dict[str, tuple[float, floa
         raise ValueError(f"published must be a callable claim id -> value, got {type(published).__name__}")
     return {name: tuple(float(published(f"table2.{TABLE2_CLAIMS[name]}.{end}")) for end in ("lo", "nominal", "hi"))
             for name in UNCERTAIN_PARAMETERS}
+
+
+def valve_inputs(valve: Valve, box: Mapping[str, tuple[float, float, float]]) -> list:
+    """The servovalve's uncertain inputs of a sweep: ``K_vp`` within its printed digit, ``omega_nv`` and ``xi_v``
+    over Table 2.
+
+    Table 3 prints ``K_vp`` to one significant figure (3e-7), so any value within half a unit of that digit
+    prints the same; Table 2 gives the ranges of the valve's natural frequency and damping ratio (+-20 % of the
+    catalogue values). The central values are the valve's own.
+
+    Parameters
+    ----------
+    valve : Valve
+        The servovalve (its ``k_vp`` [m^3/(s Pa^0.5)], ``omega_nv`` [rad/s] and ``xi_v`` [-] are the centres).
+    box : mapping
+        Table 2's box, ``parameter -> (low, nominal, high)`` (:func:`table2_box`); ``omega_nv`` and ``xi_v``
+        are used.
+
+    Returns
+    -------
+    list of mechrepro.sweep.Uniform
+        ``k_vp``, ``omega_nv`` and ``xi_v``, in that order (names of :class:`Valve` fields).
+
+    Raises
+    ------
+    ValueError
+        If ``box`` lacks ``omega_nv`` or ``xi_v``, or a central value lies outside its range.
+
+    Examples
+    --------
+    >>> from mechrepro.hydraulics import Valve
+    >>> v = Valve(k_vp=4e-7, k_vinp=1e-12, omega_nv=1000.0, xi_v=0.5, p_s=7e6)
+    >>> [(i.name, i.low, i.high) for i in valve_inputs(v, {"omega_nv": (800.0, 1000.0, 1200.0),
+    ...                                                     "xi_v": (0.4, 0.5, 0.6)})]
+    [('k_vp', 3.5e-07, 4.5e-07), ('omega_nv', 800.0, 1200.0), ('xi_v', 0.4, 0.6)]
+    """
+    from ..sweep import Uniform
+
+    missing = [k for k in ("omega_nv", "xi_v") if k not in box]
+    if missing:
+        raise ValueError(f"the box lacks {', '.join(missing)}; it has {', '.join(box) or 'nothing'}")
+    half = 0.5 * 10.0 ** math.floor(math.log10(positive("valve.k_vp", valve.k_vp)))
+    return [Uniform("k_vp", valve.k_vp - half, valve.k_vp + half, "Table 3's K_vp, printed to one digit",
+                    central=valve.k_vp),
+            Uniform("omega_nv", box["omega_nv"][0], box["omega_nv"][2], "Table 2's range", central=valve.omega_nv),
+            Uniform("xi_v", box["xi_v"][0], box["xi_v"][2], "Table 2's range", central=valve.xi_v)]
 
 
 def _table(source, filename) -> tuple[pd.DataFrame, str]:
@@ -726,8 +774,8 @@ def tracking_limits(transfer_functions: Mapping, *, overshoot_max: float, readin
         ``upper_overshoot_within`` (bool: at most ``overshoot_max``), each ``{"as printed": ...,
         "its second-order part": ...}``; ``lower_no_overshoot`` (bool); ``relax``: ``reading ->
         values`` (for :func:`mechrepro.sweep.within_threshold_of`); ``zeta_upper`` [-], the damping
-        of the upper limit's second-order part (NaN if it is not of second order), and ``zeta_for_overshoot`` [-], the damping whose
-        overshoot is ``overshoot_max``.
+        of the upper limit's second-order part (NaN if it is not of second order), and
+        ``zeta_for_overshoot`` [-], the damping whose overshoot is ``overshoot_max``.
 
     References
     ----------

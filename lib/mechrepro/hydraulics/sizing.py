@@ -24,8 +24,13 @@ from dataclasses import replace
 import numpy as np
 
 from ..validation import nonnegative, positive, scalar_or_array
-from .stiffness import (Hose, fluid_modulus_for_stiffness, hose_eps_for_stiffness, hose_length_for_stiffness,
-                        stiffness_for_hose_length)
+from .stiffness import (
+    Hose,
+    fluid_modulus_for_stiffness,
+    hose_eps_for_stiffness,
+    hose_length_for_stiffness,
+    stiffness_for_hose_length,
+)
 from .system import HydraulicSystem
 
 __all__ = ["design_tradeoff", "hose_inputs_for_stiffness", "hose_sizing_study", "proportional_gain_for_stiffness",

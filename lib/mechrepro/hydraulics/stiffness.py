@@ -776,8 +776,9 @@ def next_hose_size(sizes, d):
     >>> int(next_hose_size(t, 0.01009)["dash"])
     -8
     """
-    import pandas as pd
     from pathlib import Path
+
+    import pandas as pd
 
     if not isinstance(sizes, pd.DataFrame):
         path = Path(sizes)

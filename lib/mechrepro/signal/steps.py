@@ -363,6 +363,11 @@ def step_figure_changes(info, reference: str, modified: str, *, columns=("Oversh
     dict
         ``column -> relative change`` [-].
 
+    Raises
+    ------
+    ValueError
+        If ``reference`` or ``modified`` is not a row of ``info``.
+
     Examples
     --------
     >>> import pandas as pd
