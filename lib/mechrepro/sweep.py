@@ -821,6 +821,11 @@ def within_threshold_of(table: Mapping, *, reading: str, threshold: float) -> bo
     -------
     bool
 
+    Raises
+    ------
+    ValueError
+        If ``reading`` is not a key of ``table``, or a value or the threshold is not finite.
+
     Examples
     --------
     >>> table = {"largest difference": [0.26], "figures": [0.05, 0.02]}

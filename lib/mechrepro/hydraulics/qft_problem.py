@@ -542,12 +542,7 @@ def design_meets_specs(system: HydraulicSystem, uncertainty: Mapping[str, tuple]
     """
     from .. import qft
 
-    if stiffness == "line":
-        lo, hi = system.stiffness_range()
-    elif stiffness == "cylinder":
-        lo = hi = replace(system, line=None).stiffness()
-    else:
-        raise ValueError(f"stiffness must be 'line' or 'cylinder', got {stiffness!r}")
+    lo, hi = _stiffness_bounds(system, stiffness)
     problem = qft_problem(system, uncertainty, specs, k_h=(lo, lo, hi))
     tpl = qft.templates(problem.plant, problem.params, specs.omega, nominal=problem.nominal)
     check = qft.verify(tpl.plants_tf, controller, prefilter, **specs.verify_options(dense=None))
@@ -605,6 +600,16 @@ def write_design_record(path, controller, prefilter=None, *, note: str = "") -> 
     path.parent.mkdir(parents=True, exist_ok=True)
     path.write_text(json.dumps(design_record(controller, prefilter, note=note), indent=2) + "\n", encoding="utf-8")
     return path
+
+
+def _stiffness_bounds(system: HydraulicSystem, stiffness: str) -> tuple[float, float]:
+    """The plant set's K_H range [N/m]: Eqs. (23)-(24) with the line (``"line"``) or the cylinder alone."""
+    if stiffness == "line":
+        return system.stiffness_range()
+    if stiffness == "cylinder":
+        k = replace(system, line=None).stiffness()
+        return k, k
+    raise ValueError(f"stiffness must be 'line' or 'cylinder', got {stiffness!r}")
 
 
 def _polynomial(sys) -> tuple[np.ndarray, np.ndarray]:
@@ -684,12 +689,7 @@ def design_margins(system: HydraulicSystem, uncertainty: Mapping[str, tuple], sp
     (True, True)
     """
     tolerance = float(nonnegative("tolerance", tolerance))
-    if stiffness == "line":
-        lo, hi = system.stiffness_range()
-    elif stiffness == "cylinder":
-        lo = hi = replace(system, line=None).stiffness()
-    else:
-        raise ValueError(f"stiffness must be 'line' or 'cylinder', got {stiffness!r}")
+    lo, hi = _stiffness_bounds(system, stiffness)
     if k_s is not None:
         system = replace(system, k_s=float(positive("k_s", k_s)))
     box = dict(uncertainty)
