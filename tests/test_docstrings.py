@@ -38,8 +38,6 @@ import pytest
 # lists them); the machinery (book.*), validation, doe, signal.spectra, qft.examples and toolpath.gcode are
 # done and checked, and so are sweep, the air engine, gage R&R, gear, heat pump, ISF and the tool-path writers.
 PENDING = {
-    # paper 03 (Hilbert-Huang transform)
-    "mechrepro.hht",  # 21 gaps
     # paper 01 (hydraulic force control)
     "mechrepro.hydraulics.design",  # 6 gaps
     "mechrepro.hydraulics.linear",  # 15 gaps

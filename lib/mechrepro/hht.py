@@ -93,6 +93,12 @@ def emd(x, fs: float, *, max_imf: int = -1, fixe: int = 0, fixe_h: int = 0) -> t
     residue : ndarray, shape (n,)
         What is left (``x = imfs.sum(0) + residue``).
 
+    Raises
+    ------
+    ValueError
+        If ``x`` is not finite, not 1-D or shorter than 16 samples; if ``fs`` is not positive;
+        if ``fixe`` or ``fixe_h`` is negative, or both are given.
+
     References
     ----------
     Sec. 2.1 of the paper; Huang et al. (1998); Huang, Wu, Long et al., Proc. R. Soc. A
@@ -122,14 +128,20 @@ def emd(x, fs: float, *, max_imf: int = -1, fixe: int = 0, fixe_h: int = 0) -> t
 class HilbertSpectrum:
     """Instantaneous amplitude and frequency of each IMF (rows), at the sample times.
 
-    Attributes
+    Made by :func:`instantaneous`; the fields are stored as given, not checked.
+
+    Parameters
     ----------
     t : ndarray, shape (n,)
-        Sample times [s].
+        Sample times [s] (or the unit of ``1 / fs``).
     amplitude : ndarray, shape (n_imf, n)
         Instantaneous amplitude ``a_i(t)`` (signal unit), Eq. (8).
     frequency : ndarray, shape (n_imf, n)
         Instantaneous frequency ``f_i(t)`` [Hz], Eq. (9).
+
+    References
+    ----------
+    Eqs. (7)-(9) of the paper.
 
     Examples
     --------
@@ -143,7 +155,23 @@ class HilbertSpectrum:
     frequency: np.ndarray
 
     def window(self, keep) -> HilbertSpectrum:
-        """The spectrum at the samples where the boolean mask ``keep`` (shape ``t.shape``) holds."""
+        """The spectrum at the samples where the boolean mask ``keep`` holds.
+
+        Parameters
+        ----------
+        keep : array_like of bool, shape (n,)
+            Which samples to keep (the shape of ``t``).
+
+        Returns
+        -------
+        HilbertSpectrum
+            ``t``, ``amplitude`` and ``frequency`` restricted to those samples.
+
+        Raises
+        ------
+        ValueError
+            If ``keep`` does not have the shape of ``t``.
+        """
         keep = np.asarray(keep, dtype=bool)
         if keep.shape != self.t.shape:
             raise ValueError(f"keep must have the shape of t {self.t.shape}, got {keep.shape}")
@@ -151,8 +179,11 @@ class HilbertSpectrum:
 
 
 def instantaneous(imfs, fs: float, *, trim: int = 0) -> HilbertSpectrum:
-    """Analytic signal of each IMF (Eqs. 7-9): amplitude ``|z|`` and frequency
-    ``d(unwrapped phase)/dt / 2 pi``.
+    """Instantaneous amplitude and frequency of each IMF from its analytic signal (Eqs. 7-9).
+
+    The analytic signal ``z = c + j H[c]`` (:func:`scipy.signal.hilbert`) gives the amplitude
+    ``a = |z|`` (Eq. 8) and the frequency ``f = d(unwrapped phase)/dt / 2 pi`` (Eq. 9, by
+    :func:`numpy.gradient`).
 
     Parameters
     ----------
@@ -167,6 +198,13 @@ def instantaneous(imfs, fs: float, *, trim: int = 0) -> HilbertSpectrum:
     Returns
     -------
     HilbertSpectrum
+        Times [s] from 0 at ``fs`` (after the trim), amplitudes (signal unit) and frequencies [Hz].
+
+    Raises
+    ------
+    ValueError
+        If ``imfs`` is not finite, ``fs`` is not positive, or ``trim`` is negative or removes
+        the whole record.
 
     Examples
     --------
@@ -196,13 +234,20 @@ def hilbert_spectrum(hs: HilbertSpectrum, freq_edges) -> np.ndarray:
     Parameters
     ----------
     hs : HilbertSpectrum
+        Instantaneous amplitudes and frequencies (:func:`instantaneous`).
     freq_edges : array_like
         Bin edges [Hz], strictly increasing.
 
     Returns
     -------
     ndarray, shape (bins, times)
-        Negative or out-of-range instantaneous frequencies are left out.
+        The amplitude (signal unit) in each bin (half-open ``[low, high)``) at each sample;
+        negative or out-of-range instantaneous frequencies are left out.
+
+    Raises
+    ------
+    ValueError
+        If ``freq_edges`` is not finite, has fewer than two edges or does not increase strictly.
 
     Examples
     --------
@@ -225,8 +270,9 @@ def marginal_spectrum(hs: HilbertSpectrum, freq_edges, *, normalize: str = "time
     Parameters
     ----------
     hs : HilbertSpectrum
+        Instantaneous amplitudes and frequencies (:func:`instantaneous`).
     freq_edges : array_like
-        Bin edges [Hz].
+        Bin edges [Hz], strictly increasing.
     normalize : {"time", "none"}, keyword-only
         ``"time"`` divides by the record length, so a steady tone of amplitude A puts A
         into its bin; ``"none"`` returns the integral itself (amplitude times seconds).
@@ -237,6 +283,12 @@ def marginal_spectrum(hs: HilbertSpectrum, freq_edges, *, normalize: str = "time
         Bin centres [Hz].
     spectrum : ndarray
         The marginal spectrum per bin (signal unit, or signal unit times seconds).
+
+    Raises
+    ------
+    ValueError
+        If ``normalize`` is neither ``"time"`` nor ``"none"``, or the edges are invalid
+        (:func:`hilbert_spectrum`).
 
     References
     ----------
@@ -272,6 +324,7 @@ def order_spectrum(hs: HilbertSpectrum, rotation_hz, order_edges, *, normalize: 
     Parameters
     ----------
     hs : HilbertSpectrum
+        Instantaneous amplitudes and frequencies (:func:`instantaneous`).
     rotation_hz : float or array_like
         Rotation frequency [Hz], a constant or one value per sample of ``hs.t``.
     order_edges : array_like
@@ -282,7 +335,17 @@ def order_spectrum(hs: HilbertSpectrum, rotation_hz, order_edges, *, normalize: 
     Returns
     -------
     centres, spectrum : ndarray
-        Order-bin centres [-] and the spectrum per bin.
+        Order-bin centres [-] and the spectrum per bin (as in :func:`marginal_spectrum`).
+
+    Raises
+    ------
+    ValueError
+        If ``rotation_hz`` is not finite or not positive, does not broadcast to ``hs.t``, or the
+        edges or ``normalize`` are invalid (:func:`marginal_spectrum`).
+
+    References
+    ----------
+    Eq. (11) of the paper, on the order axis of a run-up (Sec. 3.1).
 
     Examples
     --------
@@ -303,7 +366,9 @@ def order_spectrum(hs: HilbertSpectrum, rotation_hz, order_edges, *, normalize: 
 class MarginalSpectrum:
     """A Hilbert-Huang marginal spectrum (HHMS) on a frequency or order axis.
 
-    Attributes
+    Made by :func:`hhms`; the fields are stored as given, not checked.
+
+    Parameters
     ----------
     centres : ndarray
         Bin centres: [Hz] on a frequency axis, [-] on an order axis.
@@ -313,6 +378,10 @@ class MarginalSpectrum:
         Number of IMFs the EMD found.
     axis : str
         ``"frequency"`` or ``"order"``.
+
+    References
+    ----------
+    Eq. (11) and Sec. 3.1 of the paper.
 
     Examples
     --------
@@ -327,8 +396,25 @@ class MarginalSpectrum:
     axis: str
 
     def band(self, low: float, high: float, *, how: str = "sum") -> float:
-        """The spectrum over the bins with ``low < centre < high``: their sum (``how="sum"``)
-        or their largest bin (``"peak"``)."""
+        """The spectrum over the bins whose centres lie strictly between ``low`` and ``high``.
+
+        Parameters
+        ----------
+        low, high : float
+            The band's limits, in the unit of ``centres`` ([Hz] or orders [-]).
+        how : {"sum", "peak"}, keyword-only
+            ``"sum"``: the sum of the bins' amplitudes; ``"peak"``: the largest one.
+
+        Returns
+        -------
+        float
+            The band's amplitude (signal unit).
+
+        Raises
+        ------
+        ValueError
+            If no bin centre lies in ``(low, high)``, or ``how`` is neither ``"sum"`` nor ``"peak"``.
+        """
         inside = (self.centres > low) & (self.centres < high)
         if not inside.any():
             raise ValueError(f"no bin centre lies in ({low}, {high})")
@@ -338,7 +424,14 @@ class MarginalSpectrum:
         return float(values.sum() if how == "sum" else values.max())
 
     def to_frame(self):
-        """The spectrum as a pandas DataFrame (columns: the axis, ``amplitude``)."""
+        """The spectrum as a pandas DataFrame.
+
+        Returns
+        -------
+        pandas.DataFrame
+            Two columns: the bin centres, named after ``axis`` (``"frequency"`` or ``"order"``),
+            and ``amplitude``.
+        """
         import pandas as pd
 
         return pd.DataFrame({self.axis: self.centres, "amplitude": self.amplitude})
@@ -366,6 +459,13 @@ def hhms(x, fs: float, edges, *, rotation_hz=None, keep=None, fixe: int = 0, fix
     Returns
     -------
     MarginalSpectrum
+        Time-averaged amplitude per bin (``normalize="time"`` of :func:`marginal_spectrum`).
+
+    Raises
+    ------
+    ValueError
+        From :func:`emd`, :func:`instantaneous`, :func:`marginal_spectrum` or
+        :func:`order_spectrum` on invalid inputs, or if ``keep`` does not have the signal's shape.
 
     References
     ----------
@@ -473,6 +573,16 @@ def cwt_amplitude(x, fs: float, freqs, *, wavelet: str = "cmor1.5-1.0") -> np.nd
     ndarray, shape (len(freqs), len(x))
         Amplitude (signal unit) at each frequency and sample.
 
+    Raises
+    ------
+    ValueError
+        If ``x`` is not finite, not 1-D or shorter than 16 samples, ``fs`` is not positive, or a
+        frequency is not finite or lies outside (0, fs/2).
+
+    References
+    ----------
+    The wavelet comparison of Sec. 3.1.1 and Figs. 4a, b of the paper.
+
     Examples
     --------
     >>> t = np.arange(3000) / 100.0
@@ -514,6 +624,12 @@ def wavelet_spectrum(x, fs: float, freqs, *, wavelet: str = "cmor1.5-1.0", trim:
     ndarray
         Amplitude at each frequency (signal unit): a steady tone of amplitude A reads about A.
 
+    Raises
+    ------
+    ValueError
+        If ``trim`` lies outside [0, 0.5), or the signal, ``fs`` or ``freqs`` are invalid
+        (:func:`cwt_amplitude`).
+
     Examples
     --------
     >>> t = np.arange(4000) / 100.0
@@ -545,7 +661,13 @@ def read_at(amplitude, freqs, targets) -> np.ndarray:
     Returns
     -------
     ndarray, shape (m, n)
-        Linear interpolation in log frequency (clamped at the ends of the grid).
+        Linear interpolation in log frequency (clamped at the ends of the grid), in the unit of
+        ``amplitude``.
+
+    Raises
+    ------
+    ValueError
+        If ``targets`` is not finite.
 
     Examples
     --------
@@ -596,6 +718,17 @@ def wavelet_order_spectrum(x, fs: float, rotation_hz, orders, *, wavelet: str = 
     -------
     ndarray
         Amplitude at each order (signal unit).
+
+    Raises
+    ------
+    ValueError
+        If the signal or ``fs`` is invalid, the running speed or an order is not finite or not
+        positive, ``trim`` lies outside [0, 0.5), ``keep`` is empty or not of the signal's shape,
+        or the highest order at the highest speed reaches fs/2.
+
+    References
+    ----------
+    The wavelet comparison of Secs. 3.1.1 and 3.1.3 (Figs. 4a, b and 5a, b) of the paper.
 
     Examples
     --------
@@ -658,6 +791,12 @@ def order_track(x, fs: float, rotation_angle, order: float, bandwidth: float) ->
     -------
     ndarray
         Amplitude of the order at each sample (signal unit).
+
+    Raises
+    ------
+    ValueError
+        If the signal or ``fs`` is invalid, ``rotation_angle`` is not finite or not of the
+        signal's shape, ``order`` is not positive, or ``bandwidth`` lies outside (0, fs/2).
 
     Examples
     --------
