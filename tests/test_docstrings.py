@@ -55,8 +55,6 @@ PENDING = {
     "mechrepro.qft.plot",  # 2 gaps
     "mechrepro.qft.specs",  # 5 gaps
     "mechrepro.qft.verification",  # 5 gaps
-    # paper 03 (rotor model)
-    "mechrepro.rotor",  # 29 gaps
 }
 
 VALIDATION_CHECKS = {"finite", "nonnegative", "positive", "check_fields"}

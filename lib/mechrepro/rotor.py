@@ -96,6 +96,11 @@ def crack_stiffness(alpha: float, phi):
     float or ndarray
         ``k_zeta / k`` [-].
 
+    Raises
+    ------
+    ValueError
+        If ``alpha`` is not finite or lies outside [0, pi/2), or ``phi`` is not finite.
+
     References
     ----------
     Eq. (2) of the paper, with ``sin(4 phi)`` for the extracted ``sin(4 pi)`` of the second branch.
@@ -136,7 +141,7 @@ def closing_branch_as_extracted(alpha: float, phi):
     Parameters
     ----------
     alpha : float
-        Crack half-angle [rad].
+        Crack half-angle [rad], in [0, pi/2).
     phi : float or array_like
         Breathing angle [rad] within the closing branch ``[pi/2 - alpha, pi/2 + alpha)``.
 
@@ -144,6 +149,15 @@ def closing_branch_as_extracted(alpha: float, phi):
     -------
     float or ndarray
         ``k_zeta / k`` as extracted [-].
+
+    Raises
+    ------
+    ValueError
+        If ``alpha`` is not finite or lies outside [0, pi/2), or ``phi`` is not finite.
+
+    References
+    ----------
+    The second branch of Eq. (2) of the paper, as printed.
 
     Examples
     --------
@@ -184,12 +198,22 @@ def open_crack_stiffness(alpha: float) -> tuple[float, float]:
     Parameters
     ----------
     alpha : float
-        Crack half-angle [rad].
+        Crack half-angle [rad], in [0, pi/2).
 
     Returns
     -------
     (float, float)
         ``k_zeta / k`` (equal to the open value of Eq. 2) and ``k_eta / k`` [-].
+
+    Raises
+    ------
+    ValueError
+        If ``alpha`` is not finite or lies outside [0, pi/2).
+
+    References
+    ----------
+    The open branch of Eq. (2) and the ``k_eta`` of Eq. (3) of the paper (not given there; see the module
+    docstring).
 
     Examples
     --------
@@ -205,12 +229,22 @@ def crack_depth_ratio(alpha: float) -> float:
     Parameters
     ----------
     alpha : float
-        Crack half-angle [rad].
+        Crack half-angle [rad], in [0, pi/2).
 
     Returns
     -------
     float
         Depth over diameter [-]: the circular segment cut by a chord that subtends ``2 alpha``.
+
+    Raises
+    ------
+    ValueError
+        If ``alpha`` is not finite or lies outside [0, pi/2).
+
+    References
+    ----------
+    The crack of "about five per cent of the depth of the rotor's diameter" of Sec. 3.1 of the paper,
+    and the half-angle alpha of Fig. 2 and Eq. (2).
 
     Examples
     --------
@@ -232,6 +266,11 @@ def crack_half_angle(depth_ratio: float) -> float:
     -------
     float
         Half-angle alpha [rad], ``acos(1 - 2 depth_ratio)``.
+
+    Raises
+    ------
+    ValueError
+        If ``depth_ratio`` is not finite or lies outside [0, 0.5).
 
     Examples
     --------
@@ -283,7 +322,10 @@ def nonlinear_forces(x, y, beta0: float, eps_c: float, eps_s: float):
 class Rotor:
     """Dimensionless parameters of Eq. (4), and the model choices the paper leaves open.
 
-    Attributes
+    The defaults are the computational parameters of Sec. 3 of the paper and its crack angle of
+    Sec. 3.1; the units are those of Eq. (4): lengths in ``delta = m g / k``, time in ``1/omega_n``.
+
+    Parameters
     ----------
     damping : float
         ``c / (m omega_n)`` [-] (the paper: 0.1).
@@ -303,6 +345,16 @@ class Rotor:
         Model of the perpendicular stiffness of Eq. (3), one of :data:`K_ETA_MODELS`.
     tangential : str
         Sign of the tangential unbalance term, one of :data:`TANGENTIAL_TERMS`.
+
+    Raises
+    ------
+    ValueError
+        If ``alpha`` lies outside [0, pi/2), ``damping`` or ``unbalance`` is negative, any number is not
+        finite, or ``k_eta`` or ``tangential`` is not one of its models.
+
+    References
+    ----------
+    Eqs. (1)-(4) and Sec. 3 of the paper.
 
     Examples
     --------
@@ -335,7 +387,14 @@ class Rotor:
             raise ValueError(f"tangential must be one of {TANGENTIAL_TERMS}, got {self.tangential!r}")
 
     def stiffness_open(self) -> tuple[float, float]:
-        """``(k_zeta, k_eta) / k`` of the fully open crack under this rotor's ``k_eta`` model."""
+        """``(k_zeta, k_eta) / k`` of the fully open crack under this rotor's ``k_eta`` model.
+
+        Returns
+        -------
+        (float, float)
+            ``k_zeta / k`` (:func:`open_crack_stiffness`) and ``k_eta / k`` [-]: the section's value for
+            ``k_eta="section"``, 1 for ``"rigid"``.
+        """
         kz, ke = open_crack_stiffness(self.alpha)
         return kz, (ke if self.k_eta == "section" else 1.0)
 
@@ -348,7 +407,7 @@ class RunUp:
     must stay non-negative, ``omega0 + lam t_end >= 0``. Eq. (4) holds for either sign: its
     tangential unbalance term is ``e lambda`` with the signed rate.
 
-    Attributes
+    Parameters
     ----------
     lam : float
         Run-up rate ``lambda / omega_n^2`` [-]: positive (run-up), 0 (constant speed) or negative
@@ -359,6 +418,16 @@ class RunUp:
         Start speed [omega_n], non-negative.
     phi0 : float
         Initial rotation angle [rad].
+
+    Raises
+    ------
+    ValueError
+        If a number is not finite, ``t_end`` is not positive, ``omega0`` is negative, or a run-down
+        would reverse the rotation before ``t_end``.
+
+    References
+    ----------
+    The phase ``omega0 t + lambda t^2 / 2 + phi0`` of Eqs. (1) and (4) of the paper.
 
     Examples
     --------
@@ -386,8 +455,30 @@ class RunUp:
 
     @classmethod
     def to_speed(cls, lam: float, omega_end: float, *, omega0: float = 0.0, phi0: float = 0.0) -> RunUp:
-        """The run-up from ``omega0`` to ``omega_end`` [omega_n] at rate ``lam`` (positive; negative for a
-        run-down to a lower ``omega_end``)."""
+        """The run-up (or run-down) from ``omega0`` to ``omega_end`` at rate ``lam``.
+
+        Parameters
+        ----------
+        lam : float
+            Rate ``lambda / omega_n^2`` [-]: positive for a run-up, negative for a run-down.
+        omega_end : float
+            End speed [omega_n]: above ``omega0`` for a run-up, below it for a run-down.
+        omega0 : float, keyword-only
+            Start speed [omega_n], non-negative.
+        phi0 : float, keyword-only
+            Initial rotation angle [rad].
+
+        Returns
+        -------
+        RunUp
+            With ``t_end = (omega_end - omega0) / lam`` [1/omega_n].
+
+        Raises
+        ------
+        ValueError
+            If ``lam`` is 0 or not finite, ``omega_end`` lies on the wrong side of ``omega0`` for the sign
+            of ``lam``, or the run-up is invalid (see the class).
+        """
         finite("the run-up rate lam", lam)
         if lam > 0 and not omega_end > omega0:
             raise ValueError(f"omega_end ({omega_end!r}) must exceed omega0 ({omega0!r}) for a run-up")
@@ -403,12 +494,39 @@ class RunUp:
         return self.omega0 + self.lam * self.t_end
 
     def rotation(self, t):
-        """Rotation angle ``Phi(t)`` [rad]."""
+        """Rotation angle ``Phi(t) = omega0 t + lam t^2 / 2 + phi0`` [rad].
+
+        Parameters
+        ----------
+        t : float or array_like
+            Time [1/omega_n].
+
+        Returns
+        -------
+        ndarray
+            ``Phi`` [rad] at each time (0-d for a scalar).
+
+        Examples
+        --------
+        >>> float(RunUp(lam=2.0, t_end=1.0, omega0=1.0).rotation(1.0))
+        2.0
+        """
         t = np.asarray(t, dtype=float)
         return self.omega0 * t + 0.5 * self.lam * t * t + self.phi0
 
     def speed(self, t):
-        """Running speed ``omega(t)`` [omega_n]."""
+        """Running speed ``omega(t) = omega0 + lam t`` [omega_n].
+
+        Parameters
+        ----------
+        t : float or array_like
+            Time [1/omega_n].
+
+        Returns
+        -------
+        ndarray
+            ``omega`` [omega_n] at each time (0-d for a scalar).
+        """
         return self.omega0 + self.lam * np.asarray(t, dtype=float)
 
 
@@ -416,7 +534,9 @@ class RunUp:
 class Response:
     """A run-up response of Eq. (4).
 
-    Attributes
+    Made by :func:`simulate`; the fields are stored as given, not checked.
+
+    Parameters
     ----------
     t : ndarray
         Time [1/omega_n].
@@ -427,7 +547,11 @@ class Response:
     rotation : ndarray
         Rotation angle Phi [rad].
     breathing : ndarray
-        Breathing angle phi of Eq. (2) [rad].
+        Breathing angle phi of Eq. (2) [rad], ``rotation + beta - atan2(y, x)``.
+
+    References
+    ----------
+    Eqs. (2) and (4) of the paper.
 
     Examples
     --------
@@ -449,13 +573,26 @@ class Response:
         return np.hypot(self.x, self.y)
 
     def to_frame(self):
-        """The response as a pandas DataFrame, one column per signal."""
+        """The response as a pandas DataFrame, one column per signal.
+
+        Returns
+        -------
+        pandas.DataFrame
+            Columns ``t``, ``x``, ``y``, ``omega``, ``rotation``, ``breathing`` (units as in the class).
+        """
         import pandas as pd
 
         return pd.DataFrame({k: getattr(self, k) for k in ("t", "x", "y", "omega", "rotation", "breathing")})
 
     def summary(self) -> dict:
-        """Span, speeds and the largest whirl radius (and the speed where it occurs)."""
+        """Span, speeds and the largest whirl radius (and the speed where it occurs).
+
+        Returns
+        -------
+        dict
+            ``t_end`` [1/omega_n], ``omega_start`` and ``omega_end`` [omega_n], ``max_radius`` [delta] and
+            ``omega_at_max_radius`` [omega_n], all floats.
+        """
         r = self.radius
         i = int(np.argmax(r))
         return {"t_end": float(self.t[-1]), "omega_start": float(self.omega[0]), "omega_end": float(self.omega[-1]),
@@ -476,12 +613,18 @@ def rhs_python(t: float, s, rotor: Rotor, run: RunUp) -> list:
     s : sequence of 4 floats
         State ``(x, y, vx, vy)`` [delta, delta/(1/omega_n)].
     rotor : Rotor
+        Parameters and model choices.
     run : RunUp
+        The speed programme.
 
     Returns
     -------
     list of 4 floats
-        ``(vx, vy, ax, ay)``.
+        ``(vx, vy, ax, ay)`` [delta/(1/omega_n), delta/(1/omega_n)^2].
+
+    References
+    ----------
+    Eqs. (2)-(4) of the paper.
 
     Examples
     --------
@@ -525,13 +668,14 @@ def simulate(rotor: Rotor, run: RunUp, *, dt: float = 0.01, sample_every: int = 
     Parameters
     ----------
     rotor : Rotor
+        Parameters and model choices.
     run : RunUp
         Start speed, rate and horizon ``t_end`` (from ``t = 0``).
     dt : float, keyword-only
         Step of the fixed-step RK4 [1/omega_n]; with ``rtol``, the output interval is
         ``dt * sample_every``.
     sample_every : int, keyword-only
-        Keep every ``sample_every``-th step.
+        Keep every ``sample_every``-th step (a positive integer).
     state0 : None, "static" or sequence of 4 floats, keyword-only
         Initial ``(x, y, vx, vy)``; None: at rest at the linear static deflection
         ``(gravity, 0)``; ``"static"``: at rest at the static equilibrium of the
@@ -543,6 +687,14 @@ def simulate(rotor: Rotor, run: RunUp, *, dt: float = 0.01, sample_every: int = 
     Returns
     -------
     Response
+        The samples from ``t = 0`` to ``t_end``.
+
+    Raises
+    ------
+    ValueError
+        If ``dt`` or ``rtol`` is not positive, ``sample_every`` is not a positive integer, ``state0`` is
+        neither None, ``"static"`` nor four finite numbers, or no static equilibrium is found
+        (:func:`static_deflection`).
 
     References
     ----------
@@ -596,11 +748,17 @@ def static_deflection(rotor: Rotor) -> tuple[float, float]:
     Parameters
     ----------
     rotor : Rotor
+        Parameters (only ``gravity``, ``beta0``, ``eps_c`` and ``eps_s`` enter).
 
     Returns
     -------
     (float, float)
         ``(x, y)`` [delta].
+
+    Raises
+    ------
+    ValueError
+        If the root finder finds no equilibrium near the linear deflection ``(gravity, 0)``.
 
     Examples
     --------
@@ -629,15 +787,22 @@ def opening_degree(response: Response, crack_depth: float, length: float) -> np.
     Parameters
     ----------
     response : Response
+        The run-up response (:func:`simulate`).
     crack_depth : float
-        Crack depth a (the displacements' length unit, delta).
+        Crack depth a [delta] (the displacements' length unit), positive.
     length : float
-        Rotor length l (same unit).
+        Rotor length l [delta] (same unit), positive.
 
     Returns
     -------
     ndarray
-        p at each sample [-]. For ``R << l``, ``p = (4 a / l) R cos(phi)``.
+        p at each sample, in the unit of ``crack_depth`` [delta] (``tau`` of Eq. 5 is a length).
+        For ``R << l``, ``p = (4 a / l) R cos(phi)``.
+
+    Raises
+    ------
+    ValueError
+        If ``crack_depth`` or ``length`` is not positive.
 
     References
     ----------
@@ -664,11 +829,21 @@ def opening_events(p) -> np.ndarray:
     Parameters
     ----------
     p : array_like
-        Opening degree samples.
+        Opening degree samples (:func:`opening_degree`; any unit).
 
     Returns
     -------
     ndarray of int
+        The indices ``i`` with ``p[i] > 0`` and ``p[i - 1] <= 0``.
+
+    Raises
+    ------
+    ValueError
+        If ``p`` is not finite.
+
+    References
+    ----------
+    The "crack's opening and closing number" of Sec. 3.2 of the paper.
 
     Examples
     --------
@@ -685,14 +860,21 @@ def revolution_envelope(response: Response, values) -> tuple[np.ndarray, np.ndar
     Parameters
     ----------
     response : Response
+        The run-up response (:func:`simulate`), for its times and rotation angle.
     values : array_like
-        Samples on ``response.t`` (e.g. the opening degree).
+        Samples on ``response.t`` (e.g. the opening degree), in any unit.
 
     Returns
     -------
     (ndarray, ndarray)
         The time at the start of each complete revolution and the maximum within it (the
-        envelope a plot of ``values`` shows).
+        envelope a plot of ``values`` shows): [1/omega_n] and the unit of ``values``.
+
+    Raises
+    ------
+    ValueError
+        If ``values`` is not finite or not sampled on ``response.t``, or the response covers less than
+        one complete revolution.
 
     Examples
     --------
@@ -716,16 +898,25 @@ def revolution_envelope(response: Response, values) -> tuple[np.ndarray, np.ndar
 class Rig:
     """The test rig of Sec. 4.1: a shaft with a disc at midspan (SI units).
 
-    Attributes
+    Parameters
     ----------
     shaft_diameter, shaft_length : float
-        [m] (the paper: 0.010 and 0.505).
+        Shaft diameter and length [m] (the paper: 0.010 and 0.505).
     disc_diameter, disc_thickness : float
-        [m] (the paper: 0.100 and 0.020).
+        Disc diameter and thickness [m] (the paper: 0.100 and 0.020).
     modulus : float
         Young's modulus [Pa] (steel, not printed: 206 GPa).
     density : float
-        [kg/m^3] (steel, not printed: 7850).
+        Density [kg/m^3] (steel, not printed: 7850).
+
+    Raises
+    ------
+    ValueError
+        If any field is not finite and positive.
+
+    References
+    ----------
+    Sec. 4.1 and Fig. 9 of the paper.
 
     Examples
     --------
@@ -746,12 +937,12 @@ class Rig:
 
     @property
     def disc_mass(self) -> float:
-        """[kg]"""
+        """Mass of the disc, a steel cylinder [kg]."""
         return self.density * math.pi * self.disc_diameter ** 2 / 4 * self.disc_thickness
 
     @property
     def shaft_mass(self) -> float:
-        """[kg]"""
+        """Mass of the shaft, a steel cylinder [kg]."""
         return self.density * math.pi * self.shaft_diameter ** 2 / 4 * self.shaft_length
 
 
@@ -764,11 +955,12 @@ def critical_speed(rig: Rig, *, stiffness_coefficient: float = 48.0, shaft_mass_
     Parameters
     ----------
     rig : Rig
+        Shaft and disc dimensions and material.
     stiffness_coefficient : float, keyword-only
-        C: 48 for a simply supported shaft (both bearings let it tilt), 768/7 = 109.7 for
+        C [-], positive: 48 for a simply supported shaft (both bearings let it tilt), 768/7 = 109.7 for
         one end clamped (a bearing that stops the tilt), 192 for both ends clamped.
     shaft_mass_share : float, keyword-only
-        Share of the shaft mass lumped at the disc (0: massless shaft; 17/35 = 0.486:
+        Share [-], non-negative, of the shaft mass lumped at the disc (0: massless shaft; 17/35 = 0.486:
         Rayleigh's value for the simply supported shaft).
 
     Returns
@@ -776,6 +968,11 @@ def critical_speed(rig: Rig, *, stiffness_coefficient: float = 48.0, shaft_mass_
     float
         [Hz]. Bearing compliance is neglected (ball bearings are some hundred times stiffer
         than this shaft).
+
+    Raises
+    ------
+    ValueError
+        If ``stiffness_coefficient`` is not positive or ``shaft_mass_share`` is negative.
 
     Examples
     --------
