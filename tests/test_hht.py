@@ -122,3 +122,14 @@ def test_read_at_interpolates_in_log_frequency():
     amp = np.log2(grid)[:, None] * np.ones((1, 3))  # amplitude = log2(f)
     out = hht.read_at(amp, grid, [[1.0, 3.0, 8.0]])
     assert np.allclose(out, np.log2([1.0, 3.0, 8.0]))  # exact for a quantity linear in log f
+
+
+def test_read_at_refuses_what_it_cannot_read():
+    grid = np.geomspace(1.0, 4.0, 3)
+    amp = np.ones((3, 2))
+    with pytest.raises(ValueError, match="targets"):
+        hht.read_at(amp, grid, [[0.0, 1.0]])  # 0 Hz has no place on a log grid
+    with pytest.raises(ValueError, match="geometric"):
+        hht.read_at(amp, np.array([1.0, 2.0, 5.0]), [[2.0, 2.0]])
+    with pytest.raises(ValueError, match="one row per frequency"):
+        hht.read_at(np.ones((2, 2)), grid, [[2.0, 2.0]])

@@ -667,7 +667,8 @@ def read_at(amplitude, freqs, targets) -> np.ndarray:
     Raises
     ------
     ValueError
-        If ``targets`` is not finite.
+        If ``targets`` is not finite and positive, ``freqs`` is not an increasing geometric grid of at least two
+        positive frequencies, or ``amplitude`` has not one row per frequency.
 
     Examples
     --------
@@ -676,9 +677,14 @@ def read_at(amplitude, freqs, targets) -> np.ndarray:
     [[2.0], [2.5]]
     """
     amp = np.asarray(amplitude, dtype=float)
-    freqs = np.asarray(freqs, dtype=float)
-    targets = np.atleast_2d(finite("targets", targets))
+    freqs = np.asarray(positive("freqs", freqs), dtype=float)
+    targets = np.atleast_2d(positive("targets", targets))
     n_f = freqs.size
+    ratios = freqs[1:] / freqs[:-1] if n_f >= 2 else np.array([])
+    if freqs.ndim != 1 or n_f < 2 or np.any(ratios <= 1.0) or not np.allclose(ratios, ratios[0], rtol=1e-9):
+        raise ValueError("freqs must be an increasing geometric grid (np.geomspace) of at least two frequencies")
+    if amp.ndim != 2 or amp.shape[0] != n_f:
+        raise ValueError(f"amplitude must have one row per frequency ({n_f}), got shape {amp.shape}")
     pos = np.log(targets / freqs[0]) / np.log(freqs[-1] / freqs[0]) * (n_f - 1)
     i0 = np.clip(np.floor(pos).astype(int), 0, n_f - 2)
     w = np.clip(pos - i0, 0.0, 1.0)
