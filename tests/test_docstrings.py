@@ -54,7 +54,6 @@ PENDING = {
     "mechrepro.qft.controllers",  # 5 gaps
     "mechrepro.qft.design",  # 8 gaps
     "mechrepro.qft.plants",  # 5 gaps
-    "mechrepro.qft.plot",  # 2 gaps
     "mechrepro.qft.specs",  # 5 gaps
     "mechrepro.qft.verification",  # 5 gaps
     # paper 03 (rotor model)

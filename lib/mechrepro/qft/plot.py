@@ -100,11 +100,12 @@ def plot_nichols(tpl: Templates | None = None, bounds: Bounds | None = None, loo
     controller : control LTI, optional
         The controller G.
     omega : array_like, optional
-        Frequencies (rad/s) of the loop curve (default a log grid around the template frequencies).
+        Frequencies of the loop curve [rad/s] (default 500 log-spaced points from a decade below the lowest
+        template/bound frequency to a decade above the highest).
     omega_marks : array_like, optional
-        Frequencies (rad/s) marked on the loop (default the template and bound frequencies).
+        Frequencies marked on the loop [rad/s] (default the template and bound frequencies).
     mcircles : sequence of float
-        Closed-loop magnitudes (dB) of the M-circles (``control.nichols_grid``); empty for none.
+        Closed-loop magnitudes of the M-circles [dB] (``control.nichols_grid``); empty for none.
     shade : bool
         Shade the forbidden regions.
     ax : matplotlib Axes, optional
@@ -113,6 +114,18 @@ def plot_nichols(tpl: Templates | None = None, bounds: Bounds | None = None, loo
     Returns
     -------
     matplotlib.axes.Axes
+        The axes drawn on: x the open-loop phase [deg] over [-360, 0], y the open-loop gain [dB].
+
+    Raises
+    ------
+    ValueError
+        If ``omega`` or ``omega_marks`` is not a non-empty 1-D array of positive finite frequencies.
+
+    References
+    ----------
+    Borghesani, Chait and Yaniv (2003), *QFT Toolbox User's Guide*, ch. 3 (Nichols-chart loop shaping with
+    bounds, Figs. 21-26) and ch. 6 (``plotbnds``, ``lpshape``); I. M. Horowitz (1993), *Quantitative Feedback
+    Design Theory (QFT)*, QFT Publications, ch. 2 (templates and bounds on the Nichols chart).
 
     Examples
     --------
@@ -189,19 +202,35 @@ def plot_bounds(bounds: Bounds, omega=None, *, tpl: Templates | None = None, con
     bounds : Bounds
         Bounds; an intersection is drawn part by part (one colour per specification).
     omega : array_like, optional
-        Which bound frequencies to draw (rad/s; default all).
-    tpl, controller, loop : optional
-        To mark ``L0(jω)``: the nominal loop, or the template and the controller.
+        Which bound frequencies to draw [rad/s] (default all of ``bounds.omega``).
+    tpl : Templates, optional
+        The templates, whose nominal plant ``P0`` with ``controller`` gives the loop ``L0 = P0 G`` to mark.
+    controller : control LTI, optional
+        The controller G (used with ``tpl``).
+    loop : control LTI, optional
+        The nominal loop ``L0`` itself (takes precedence over ``tpl`` and ``controller``).
     ncols : int
         Panels per row.
-    ylim : tuple, optional
-        ``(lo, hi)`` of the gain axis, dB (default from the finite bound edges and the loop).
+    ylim : tuple of float, optional
+        ``(lo, hi)`` of the gain axis [dB] (default the range of the finite bound edges, padded by 10 % of it,
+        at least 1 dB).
     figure : matplotlib Figure, optional
         Where to draw (default a new Figure).
 
     Returns
     -------
     matplotlib.figure.Figure
+        One panel per frequency (phase [deg] against gain [dB]); unused panels hidden.
+
+    Raises
+    ------
+    ValueError
+        If ``bounds`` is not a :class:`~mechrepro.qft.bounds.Bounds`, or ``omega`` is not a non-empty 1-D array
+        of positive finite frequencies.
+
+    References
+    ----------
+    Borghesani, Chait and Yaniv (2003), *QFT Toolbox User's Guide*, ch. 3 (Figs. 15-20) and ch. 6 (``plotbnds``).
 
     Examples
     --------
@@ -274,7 +303,17 @@ def plot_worst_case(verification: Verification, names=None, *, ncols: int = 2, f
     matplotlib.figure.Figure
         Per spec: the worst (for tracking also the best) magnitude over the plants, solid;
         the limit, dashed, with the violating side shaded; the worst frequency of the
-        worst plant marked.
+        worst plant marked. Frequencies in rad/s, magnitudes in dB.
+
+    Raises
+    ------
+    ValueError
+        If ``verification`` is not a :class:`~mechrepro.qft.verification.Verification`, a name in ``names`` has
+        no frequency-domain curves, or there is nothing to plot.
+
+    References
+    ----------
+    Borghesani, Chait and Yaniv (2003), *QFT Toolbox User's Guide*, ch. 3 (Figs. 27-29) and ch. 6 (``chksiso``).
 
     Examples
     --------
