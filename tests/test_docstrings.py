@@ -51,7 +51,6 @@ PENDING = {
     "mechrepro.hydraulics.valve",  # 9 gaps
     # QFT toolbox (paper 01), apart from qft.examples
     "mechrepro.qft.bounds",  # 43 gaps
-    "mechrepro.qft.controllers",  # 5 gaps
     "mechrepro.qft.design",  # 8 gaps
     "mechrepro.qft.plants",  # 5 gaps
     "mechrepro.qft.specs",  # 5 gaps

@@ -57,6 +57,16 @@ class Structure:
     lead_lags : int
         Lead-lag networks ``(1 + s/z)/(1 + s/p)``.
 
+    Raises
+    ------
+    ValueError
+        If a count is not an integer >= 0.
+
+    References
+    ----------
+    Borghesani, Chait and Yaniv (2003), *QFT Toolbox User's Guide*, ch. 6 "Design Elements" (the element types
+    of ``lpshape``).
+
     Examples
     --------
     >>> Structure(zeros=1, complex_poles=1).n_vars   # k, z, (omega, zeta)
@@ -91,7 +101,20 @@ class Structure:
         return self.integrators + self.poles + 2 * self.complex_poles - self.zeros - 2 * self.complex_zeros
 
     def describe(self) -> str:
-        """Elements in words, e.g. ``'1 integrator, 1 zero, 1 complex pole pair'``."""
+        """Elements in words, e.g. ``'1 integrator, 1 zero, 1 complex pole pair'``.
+
+        Returns
+        -------
+        str
+            The non-zero counts with their element names, comma-separated; ``'a gain'`` for a pure gain.
+
+        Examples
+        --------
+        >>> Structure(integrators=1, zeros=2, notches=1).describe()
+        '1 integrator, 2 zeros, 1 notch'
+        >>> Structure().describe()
+        'a gain'
+        """
         words = ((self.integrators, "integrator"), (self.zeros, "zero"), (self.poles, "pole"),
                  (self.complex_zeros, "complex zero pair"), (self.complex_poles, "complex pole pair"),
                  (self.notches, "notch"), (self.lead_lags, "lead-lag"))
@@ -104,21 +127,33 @@ class Structure:
 
         Parameters
         ----------
-        gain_range : tuple
-            ``(lo, hi)`` of the gain ``k`` (controller units; per s^r).
-        corner_range : tuple
-            ``(lo, hi)`` of every corner / natural frequency, rad/s.
-        zeta_range : tuple
-            ``(lo, hi)`` of the damping ratios of complex pairs and of the notch's ``ζ_p``.
-        depth_range : tuple
-            ``(lo, hi)`` of the notch depth ``ζ_z/ζ_p`` (< 1).
-        ratio_range : tuple
-            ``(lo, hi)`` of the lead-lag ratio ``α = p/z``.
+        gain_range : tuple of float
+            ``(lo, hi)`` of the gain ``k`` [controller units times s^r], both > 0.
+        corner_range : tuple of float
+            ``(lo, hi)`` of every corner / natural frequency and lead-lag centre [rad/s], both > 0.
+        zeta_range : tuple of float
+            ``(lo, hi)`` of the damping ratios [-] of complex pairs and of the notch's ``ζ_p``.
+        depth_range : tuple of float
+            ``(lo, hi)`` of the notch depth ``ζ_z/ζ_p`` [-] (< 1 for a dip).
+        ratio_range : tuple of float
+            ``(lo, hi)`` of the lead-lag ratio ``α = p/z`` [-].
 
         Returns
         -------
         list of tuple
-            ``(lo, hi)`` per variable, in the order of :meth:`decode`.
+            ``(log10 lo, log10 hi)`` per variable, in the order of :meth:`decode`: gain, real zeros, real poles,
+            ``(ω, ζ)`` per complex zero then complex pole pair, ``(ω, ζ_p, depth)`` per notch, ``(ω_m, α)`` per
+            lead-lag.
+
+        Raises
+        ------
+        ValueError
+            If a range has a value that is not finite and positive, or its ``lo`` is not below its ``hi``.
+
+        Examples
+        --------
+        >>> Structure(integrators=1, zeros=1).search_box((0.1, 100.0), (1.0, 1000.0))
+        [(-1.0, 2.0), (0.0, 3.0)]
         """
         g = [tuple(np.log10(positive("gain_range", gain_range)).tolist())]
         c = tuple(np.log10(positive("corner_range", corner_range)).tolist())
@@ -138,14 +173,29 @@ class Structure:
         Parameters
         ----------
         x : array_like
-            (n_vars,) or (n_vars, S) search coordinates.
+            (n_vars,) or (n_vars, S) search coordinates: log10 of the gain, corner frequencies [rad/s], damping
+            ratios, notch depths and lead-lag ratios, in the order of :meth:`search_box`.
 
         Returns
         -------
         dict
-            ``gain`` (S,), ``zeros`` (n_z, S), ``poles`` (n_p, S), ``complex_zeros`` and
-            ``complex_poles`` ((n, S) natural frequencies, (n, S) damping ratios),
-            ``notches`` ((n, S) frequencies, ``ζ_z``, ``ζ_p``), ``lead_lags`` ((n, S) ``z``, ``p``).
+            ``gain`` (S,), ``zeros`` (n_z, S) [rad/s], ``poles`` (n_p, S) [rad/s], ``complex_zeros`` and
+            ``complex_poles`` ((n, S) natural frequencies [rad/s], (n, S) damping ratios),
+            ``notches`` ((n, S) frequencies [rad/s], ``ζ_z``, ``ζ_p``), ``lead_lags`` ((n, S) ``z``, ``p``
+            [rad/s], from the centre ``ω_m = √(z p)`` and ratio ``α = p/z``).
+
+        Raises
+        ------
+        ValueError
+            If ``x`` does not have :attr:`n_vars` entries (rows).
+
+        Examples
+        --------
+        >>> e = Structure(zeros=1, lead_lags=1).decode([1.0, 0.0, 1.0, 2.0])   # k = 10, z = 1, omega_m = 10, 100
+        >>> float(e["gain"][0]), float(e["zeros"][0, 0])
+        (10.0, 1.0)
+        >>> [round(float(v[0, 0]), 6) for v in e["lead_lags"]]
+        [1.0, 100.0]
         """
         X = 10.0 ** np.asarray(x, float)
         if X.ndim == 1:
@@ -178,14 +228,25 @@ class Structure:
         Parameters
         ----------
         x : array_like
-            (n_vars, S) search coordinates of S candidates.
+            (n_vars, S) search coordinates of S candidates (log10 values, see :meth:`decode`).
         s : array_like
-            (n_f,) complex frequencies, ``s = jω`` with ω in rad/s.
+            (n_f,) complex frequencies, ``s = jω`` [rad/s].
 
         Returns
         -------
         numpy.ndarray
             (S, n_f) complex responses.
+
+        Raises
+        ------
+        ValueError
+            If ``x`` does not have :attr:`n_vars` rows.
+
+        Examples
+        --------
+        >>> g = Structure(integrators=1, zeros=1).response([[0.0], [0.0]], [1j])   # (1 + s)/s at 1 rad/s
+        >>> complex(g[0, 0])
+        (1-1j)
         """
         e = self.decode(x)
         s = np.asarray(s, complex)[None, :]
@@ -211,12 +272,23 @@ class Structure:
         Parameters
         ----------
         x : array_like
-            (n_vars, S) search coordinates.
+            (n_vars, S) search coordinates (log10 values, see :meth:`decode`).
 
         Returns
         -------
         num, den : numpy.ndarray
             (S, n + 1) coefficient arrays, left-padded with zeros to a common length.
+
+        Raises
+        ------
+        ValueError
+            If ``x`` does not have :attr:`n_vars` rows.
+
+        Examples
+        --------
+        >>> num, den = Structure(integrators=1, poles=1).polynomials([[1.0], [1.0]])   # 10/(s (1 + s/10))
+        >>> num.tolist(), den.tolist()
+        ([[0.0, 0.0, 10.0]], [[0.1, 1.0, 0.0]])
         """
         e = self.decode(x)
         S = e["gain"].size
@@ -265,6 +337,18 @@ class Structure:
         Returns
         -------
         control.TransferFunction
+            ``G(s)`` with the leading zero coefficients trimmed.
+
+        Raises
+        ------
+        ValueError
+            If ``x`` does not have :attr:`n_vars` entries.
+
+        Examples
+        --------
+        >>> G = Structure(zeros=1, poles=1).transfer_function([0.0, 0.0, 1.0])   # (1 + s)/(1 + s/10)
+        >>> float(G.dcgain()), [float(p) for p in G.poles().real]
+        (1.0, [-10.0])
         """
         num, den = self.polynomials(np.asarray(x, float).reshape(-1, 1))
         num, den = np.trim_zeros(num[0], "f"), np.trim_zeros(den[0], "f")
@@ -297,6 +381,7 @@ def as_structure(structure) -> Structure:
     Returns
     -------
     Structure
+        The structure (the same object when given one; a shared one of :data:`NAMED_STRUCTURES` for a name).
 
     Raises
     ------
@@ -331,27 +416,41 @@ def controller_tf(gain: float, *, integrators: int = 0, zeros=(), poles=(), comp
     Parameters
     ----------
     gain : float
-        ``k`` (> 0).
+        ``k`` (> 0) [controller units times s^r]: the low-frequency gain, every element having unit DC gain.
     integrators : int
-        Poles at the origin.
+        Poles at the origin, ``r`` (>= 0).
     zeros, poles : sequence of float
-        Real corner frequencies ``z`` and ``p`` (rad/s) of ``(1 + s/z)``, ``(1 + s/p)``.
+        Real corner frequencies ``z`` and ``p`` [rad/s] of ``(1 + s/z)``, ``(1 + s/p)``.
     complex_zeros, complex_poles : sequence of (float, float)
-        ``(ω, ζ)`` of ``(1 + 2ζ s/ω + s²/ω²)``, ω in rad/s.
+        ``(ω, ζ)`` of ``(1 + 2ζ s/ω + s²/ω²)``, ω [rad/s], ζ [-].
     notches : sequence of (float, float, float)
-        ``(ω, ζ_z, ζ_p)`` of a notch.
+        ``(ω, ζ_z, ζ_p)`` of a notch ``(s²/ω² + 2ζ_z s/ω + 1)/(s²/ω² + 2ζ_p s/ω + 1)``, ω [rad/s]; its dip at ω
+        is ``20 log10(ζ_z/ζ_p)`` [dB].
     lead_lags : sequence of (float, float)
-        ``(z, p)`` of ``(1 + s/z)/(1 + s/p)``, rad/s.
+        ``(z, p)`` [rad/s] of ``(1 + s/z)/(1 + s/p)``.
 
     Returns
     -------
     control.TransferFunction
+        ``G(s)`` in polynomial form.
+
+    Raises
+    ------
+    ValueError
+        If ``gain`` or an element parameter is not finite and positive, or ``integrators`` is not an integer >= 0.
+
+    References
+    ----------
+    Borghesani, Chait and Yaniv (2003), *QFT Toolbox User's Guide*, ch. 6 "Design Elements".
 
     Examples
     --------
-    >>> G = controller_tf(379.0, zeros=[42.0], complex_poles=[(247.0, 0.5)])   # qftex1's published G
-    >>> round(float(G.dcgain()), 6), [round(float(p.real), 1) for p in G.poles()]
-    (379.0, [-123.5, -123.5])
+    >>> G = controller_tf(10.0, zeros=[2.0], complex_poles=[(100.0, 0.5)])
+    >>> float(G.dcgain()), [round(float(p.real), 6) for p in G.poles()]
+    (10.0, [-50.0, -50.0])
+    >>> N = controller_tf(1.0, notches=[(10.0, 0.05, 0.5)])   # a 20 dB notch at 10 rad/s
+    >>> round(float(20 * np.log10(abs(N(10j)))), 6)
+    -20.0
     """
     k = float(positive("gain", gain))
     if not isinstance(integrators, int | np.integer) or integrators < 0:
