@@ -46,7 +46,7 @@ def grid(*, log=(), vertices: bool = False, **ranges) -> dict[str, np.ndarray]:
     vertices : bool
         Add the ``2**d`` corners of the box spanned by each parameter's minimum
         and maximum (needed when explicit values omit them).
-    **ranges
+    **ranges : tuple (float, float, int) or array_like
         One keyword per parameter: ``(lo, hi, n)`` gives ``n`` points from ``lo``
         to ``hi`` (in the parameter's unit), an array gives explicit values.
 
@@ -184,10 +184,13 @@ def _pade(tau: float, order: int) -> tuple[np.ndarray, np.ndarray]:
 class Templates:
     """Plant templates: responses of all plant cases at the design frequencies.
 
-    Attributes
+    Built by :func:`templates` or :func:`plant_set` (which validate their inputs); the constructor itself does
+    not check its arguments.
+
+    Parameters
     ----------
     omega : numpy.ndarray
-        (n_w,) design frequencies, rad/s.
+        (n_w,) design frequencies [rad/s].
     P : numpy.ndarray
         (n_w, n_p) complex plant responses ``P_i(jω)``, the delay included.
     nominal_index : int
@@ -196,10 +199,23 @@ class Templates:
         Name -> (n_p,) parameter values of each plant (empty for :func:`plant_set`).
     plant : callable or None
         The plant callable (to evaluate the set at other frequencies), or None.
-    delay : numpy.ndarray
-        (n_p,) pure time delay of each plant, s (zeros without delay).
+    delay : numpy.ndarray or None
+        (n_p,) pure time delay of each plant [s]; None without delay.
     systems : tuple or None
         The plants as python-control systems (rational part), for :func:`plant_set`.
+    delay_name : str or None
+        The entry of ``cases`` that holds the delays (not passed to ``plant``), or None.
+
+    References
+    ----------
+    Horowitz (1993), *Quantitative Feedback Design Theory*, ch. 2; Borghesani, Chait and Yaniv (2003), *QFT
+    Toolbox User's Guide*, ch. 3 ("Templates").
+
+    Examples
+    --------
+    >>> tpl = templates(lambda s, k: k / (s + 1), {"k": [1.0, 2.0]}, [1.0])
+    >>> tpl.n_plants, tpl.nominal_params, tpl.phase_deg.round(6).tolist()
+    (2, {'k': 1.0}, [[-45.0, -45.0]])
     """
 
     omega: np.ndarray
@@ -243,14 +259,29 @@ class Templates:
 
     @property
     def phase_deg(self) -> np.ndarray:
-        """Phase in degrees (n_w, n_p): the nominal unwrapped along ω (first point in (-360, 0]),
-        each plant within ±180 deg of the nominal at the same ω."""
+        """Phase [deg] (n_w, n_p), the nominal unwrapped along ω and each plant taken near the nominal.
+
+        The nominal's first point lies in (-360, 0]; each plant is within ±180 deg of the nominal at the same ω.
+        """
         nom, _ = nichols_coordinates(self.nominal)
         rel = np.degrees(np.angle(self.P / self.nominal[:, None]))
         return nom[:, None] + rel
 
     def ratio(self) -> np.ndarray:
-        """``P_i/P0`` (n_w, n_p): the shift of each plant's loop from the nominal loop."""
+        """``P_i/P0`` (n_w, n_p): the shift of each plant's loop from the nominal loop.
+
+        Returns
+        -------
+        numpy.ndarray
+            (n_w, n_p) complex ratios; on the Nichols chart a template point is the nominal loop point shifted
+            by ``20 log10|P_i/P0|`` [dB] and ``arg(P_i/P0)`` [deg].
+
+        Examples
+        --------
+        >>> tpl = templates(lambda s, k: k / (s + 1), {"k": [1.0, 2.0]}, [1.0])
+        >>> tpl.ratio().tolist()
+        [[(1+0j), (2+0j)]]
+        """
         return self.P / self.nominal[:, None]
 
     def _coefficients(self) -> tuple[np.ndarray, np.ndarray] | None:
@@ -295,12 +326,24 @@ class Templates:
         Parameters
         ----------
         omega : array_like
-            Frequencies in rad/s.
+            Frequencies [rad/s].
 
         Returns
         -------
         numpy.ndarray
             (n_w, n_p) complex responses ``P_i(jω)``.
+
+        Raises
+        ------
+        ValueError
+            If ``omega`` is not a non-empty 1-D array of positive finite frequencies, or the templates have
+            neither a plant callable nor systems to evaluate.
+
+        Examples
+        --------
+        >>> tpl = templates(lambda s, k: k / s, {"k": [1.0, 2.0]}, [1.0])
+        >>> tpl.response([2.0]).tolist()
+        [[-0.5j, -1j]]
         """
         w = check_omega(omega)
         P = self._rational_response(w)
@@ -314,12 +357,17 @@ class Templates:
         Parameters
         ----------
         omega : array_like
-            Frequencies, rad/s.
+            Frequencies [rad/s].
 
         Returns
         -------
         Templates
             The responses at ``omega`` (needs the plant callable or the systems).
+
+        Raises
+        ------
+        ValueError
+            As :meth:`response`.
         """
         w = check_omega(omega)
         return Templates(omega=w, P=self.response(w), nominal_index=self.nominal_index, cases=self.cases,
@@ -354,6 +402,12 @@ class Templates:
         -------
         list of control.TransferFunction or None
             One per plant (None when :attr:`plants_tf` is None).
+
+        Examples
+        --------
+        >>> tpl = templates(lambda s, k: k / (s + 1), {"k": [1.0]}, [1.0], delay=0.1)
+        >>> [len(g.poles()) for g in tpl.rational_plants(pade_order=3)]
+        [4]
         """
         tfs = self.plants_tf
         if tfs is None or not self.has_delay:
@@ -370,11 +424,12 @@ class Templates:
         Parameters
         ----------
         omega : float
-            A frequency of :attr:`omega`, rad/s (relative tolerance 1e-9).
+            A frequency of :attr:`omega` [rad/s] (relative tolerance 1e-9).
 
         Returns
         -------
         int
+            Its row in :attr:`P`.
 
         Raises
         ------
@@ -413,12 +468,12 @@ def templates(plant: Callable, params: Mapping, omega, nominal: Mapping | None =
     params : dict
         Names -> equal-length 1-D arrays: one entry per plant case (see :func:`grid`).
     omega : array_like
-        Design frequencies, rad/s.
+        Design frequencies [rad/s].
     nominal : dict, optional
         Nominal parameter values; if that case is not in the set it is appended.
         Default: the first case.
     delay : float, array_like or str, optional
-        Pure time delay ``e^{-sτ}`` in s: one value for all plants, one per case,
+        Pure time delay τ of ``e^{-sτ}`` [s] (>= 0): one value for all plants, one per case,
         or the name of a parameter of ``params`` (which is then not passed to ``plant``).
 
     Returns
@@ -479,16 +534,26 @@ def plant_set(plants: Sequence, omega, nominal: int = 0, *, delay=None) -> Templ
     plants : sequence of control.TransferFunction or control.StateSpace
         The plant cases (SISO, continuous time).
     omega : array_like
-        Design frequencies, rad/s.
+        Design frequencies [rad/s].
     nominal : int
         Index of the nominal plant in ``plants``.
     delay : float or array_like, optional
-        Pure time delay of each plant (or of all), s.
+        Pure time delay of each plant (or one for all) [s], >= 0.
 
     Returns
     -------
     Templates
         The plant responses at ``omega`` (:attr:`Templates.plants_tf` are the given systems).
+
+    Raises
+    ------
+    ValueError
+        If ``plants`` is empty or holds a system that is not SISO continuous-time, ``nominal`` is not an index
+        into it, a delay is negative, ``omega`` is bad, or a plant response is not finite and nonzero.
+
+    References
+    ----------
+    Borghesani, Chait and Yaniv (2003), *QFT Toolbox User's Guide*, ch. 3 ("Templates", LTI arrays).
 
     Examples
     --------
