@@ -70,6 +70,15 @@ def lft_coefficients(kind: str, P) -> tuple:
     tuple of numpy.ndarray
         ``a, b, c, d`` broadcastable to the shape of ``P``, with ``L = P G`` the plant's loop.
 
+    Raises
+    ------
+    ValueError
+        If ``kind`` is not one of the LFT kinds (``tracking`` is not one).
+
+    References
+    ----------
+    Borghesani, Chait and Yaniv (2003), *QFT Toolbox User's Guide*, Table 1 (``sisobnds`` ptypes 1-6, ``H = 1``).
+
     Examples
     --------
     >>> a, b, c, d = lft_coefficients("sensitivity", [2.0 + 0j])
@@ -105,6 +114,11 @@ def closed_loop(kind: str, P, L) -> np.ndarray:
     numpy.ndarray
         Complex closed-loop response.
 
+    Raises
+    ------
+    ValueError
+        If ``kind`` is not a key of :data:`KINDS`.
+
     Examples
     --------
     >>> complex(closed_loop("stability", 1.0, 1.0))
@@ -126,15 +140,15 @@ class Spec:
     kind : str
         A key of :data:`KINDS`.
     weight : float, array_like, callable, control LTI or tuple
-        The linear magnitude limit (δ): a scalar, one value per frequency of
-        ``omega``, a callable of ω (rad/s) or an LTI system ``W`` (``|W(jω)|``);
+        The linear magnitude limit (δ) [-]: a scalar, one value per frequency of
+        ``omega``, a callable of ω [rad/s] or an LTI system ``W`` (``|W(jω)|``);
         for ``tracking`` the pair ``(upper, lower)`` of tracking models B_U, B_L
         (same forms).
     band : tuple of float, optional
-        ``(lo, hi)`` in rad/s where the specification applies; None means every
+        ``(lo, hi)`` [rad/s] where the specification applies; None means every
         frequency for ``stability`` and the range of ``omega`` for the others.
     omega : array_like, optional
-        The frequencies (rad/s) the specification was stated at: those of an
+        The frequencies [rad/s] the specification was stated at: those of an
         array weight (interpolated in dB over log ω between them) and, without
         ``band``, the band's ends.
 
@@ -142,6 +156,11 @@ class Spec:
     ------
     ValueError
         For an unknown kind, a malformed band or weight.
+
+    References
+    ----------
+    Borghesani, Chait and Yaniv (2003), *QFT Toolbox User's Guide*, Table 1 and ch. 6 (``sisobnds``); Houpis,
+    Rasmussen and Garcia-Sanz (2006), *Quantitative Feedback Theory*, ch. 3 (performance specifications).
 
     Examples
     --------
@@ -192,12 +211,12 @@ class Spec:
         Parameters
         ----------
         omega : array_like
-            Frequencies, rad/s.
+            Frequencies [rad/s].
 
         Returns
         -------
         numpy.ndarray
-            Boolean mask, True inside :attr:`frequency_range`.
+            Boolean mask, True inside :attr:`frequency_range` (ends included, relative tolerance 1e-12).
         """
         w = np.asarray(omega, float)
         lo, hi = self.frequency_range
@@ -207,18 +226,31 @@ class Spec:
         return magnitude_spec(label, value, omega, given_omega=self.omega)
 
     def limits(self, omega) -> tuple[np.ndarray, np.ndarray]:
-        """Allowed range of the closed-loop magnitude, in dB.
+        """Allowed range of the closed-loop magnitude [dB].
 
         Parameters
         ----------
         omega : array_like
-            Frequencies, rad/s.
+            Frequencies [rad/s].
 
         Returns
         -------
         lo_db, hi_db : numpy.ndarray
-            ``-inf`` and ``20 log10 δ`` for the LFT kinds; ``|B_L|`` and ``|B_U|``
-            in dB for tracking.
+            ``-inf`` and ``20 log10 δ`` [dB] for the LFT kinds; ``|B_L|`` and ``|B_U|``
+            [dB] for tracking.
+
+        Raises
+        ------
+        ValueError
+            If ``omega`` is not a non-empty 1-D array of positive finite frequencies, or the weight cannot be
+            evaluated there as a positive finite magnitude.
+
+        Examples
+        --------
+        >>> s = control.tf("s")
+        >>> lo, hi = Spec("sensitivity", s / (s + 1)).limits([1.0])   # |jω/(jω + 1)| = 1/sqrt(2) at 1 rad/s
+        >>> lo.tolist(), hi.round(4).tolist()
+        ([-inf], [-3.0103])
         """
         w = check_omega(omega)
         if self.kind == "tracking":
@@ -233,12 +265,23 @@ class Spec:
         Parameters
         ----------
         omega : array_like
-            Frequencies, rad/s.
+            Frequencies [rad/s].
 
         Returns
         -------
         numpy.ndarray
-            ``|B_U|dB - |B_L|dB`` (must be positive for a feasible spec).
+            ``|B_U|dB - |B_L|dB`` [dB] (must be positive for a feasible spec).
+
+        Raises
+        ------
+        ValueError
+            If the specification is not a tracking one, or as :meth:`limits`.
+
+        Examples
+        --------
+        >>> sp = Spec("tracking", (2.0, 0.5))
+        >>> sp.allowed_spread_db([1.0]).round(4).tolist()   # 20 log10(2/0.5)
+        [12.0412]
         """
         if self.kind != "tracking":
             raise ValueError("allowed_spread_db is defined for tracking specs only")
@@ -246,7 +289,18 @@ class Spec:
         return hi - lo
 
     def describe(self) -> str:
-        """A one-line description, e.g. ``'stability |L/(1+L)| <= 1.2'``."""
+        """A one-line description, e.g. ``'stability |L/(1+L)| <= 1.2'``.
+
+        Returns
+        -------
+        str
+            The kind, its closed loop and the weight (a number, a band, ``|W(jw)|`` or ``delta(w)``).
+
+        Examples
+        --------
+        >>> Spec("input_disturbance", 0.1).describe()
+        'input_disturbance |P/(1+L)| <= 0.1'
+        """
         if self.kind == "tracking":
             return "tracking B_L <= |F T| <= B_U"
         w = self.weight
@@ -274,16 +328,16 @@ def stability_spec_from_margins(gain_margin_db: float | None = None, phase_margi
     Parameters
     ----------
     gain_margin_db : float, optional
-        Required gain margin in dB (> 0).
+        Required gain margin [dB] (> 0).
     phase_margin_deg : float, optional
-        Required phase margin in degrees (0 < PM < 180).
+        Required phase margin [deg] (0 < PM < 180).
     kind : str
         ``"stability"`` (complementary sensitivity, the toolbox's ptype 1) or ``"sensitivity"`` (ptype 2).
 
     Returns
     -------
     float
-        δ (linear), the minimum over the margins given.
+        δ [-] (linear), the minimum over the margins given.
 
     Raises
     ------
@@ -297,10 +351,12 @@ def stability_spec_from_margins(gain_margin_db: float | None = None, phase_margi
 
     Examples
     --------
-    >>> round(stability_spec_from_margins(gain_margin_db=20 * np.log10(1 + 1 / 1.2)), 12)
-    1.2
-    >>> round(stability_spec_from_margins(phase_margin_deg=50.0), 4)   # qftex1's "at least 50 deg" needs 1.18
-    1.1831
+    >>> round(stability_spec_from_margins(gain_margin_db=20 * np.log10(2.0)), 12)   # GM of 2 needs delta = 1
+    1.0
+    >>> round(stability_spec_from_margins(phase_margin_deg=60.0), 12)   # 2 asin(1/2) = 60 deg
+    1.0
+    >>> round(stability_spec_from_margins(20 * np.log10(2.0), 90.0), 4)   # the stricter of 1 and 1/sqrt(2)
+    0.7071
     """
     if gain_margin_db is None and phase_margin_deg is None:
         raise ValueError("give gain_margin_db, phase_margin_deg or both")
@@ -324,20 +380,34 @@ def margins_from_stability_spec(delta: float, *, kind: str = "stability") -> tup
     Parameters
     ----------
     delta : float
-        Linear weight δ (> 0; > 1 for ``kind="sensitivity"``).
+        Linear weight δ [-] (> 0; > 1 for ``kind="sensitivity"``).
     kind : str
         ``"stability"`` or ``"sensitivity"``, as in :func:`stability_spec_from_margins`.
 
     Returns
     -------
     gain_margin_db, phase_margin_deg : float
-        The lower margins (a phase margin of 180 deg means no limit).
+        The lower margins [dB] and [deg] (a phase margin of 180 deg means no limit).
+
+    Raises
+    ------
+    ValueError
+        If ``delta`` is not finite and positive (or not above 1 for ``kind="sensitivity"``), or ``kind`` is
+        neither ``"stability"`` nor ``"sensitivity"``.
+
+    References
+    ----------
+    Borghesani, Chait and Yaniv (2003), *QFT Toolbox User's Guide*, ch. 3 (lower gain margin ``1 + 1/W_s``,
+    lower phase margin ``180° - acos(0.5/W_s² - 1)``).
 
     Examples
     --------
-    >>> gm, pm = margins_from_stability_spec(1.2)   # qftex1: GM >= 1.83 (5.26 dB), PM >= 49.25 deg
-    >>> round(10 ** (gm / 20), 3), round(pm, 2)
-    (1.833, 49.25)
+    >>> gm, pm = margins_from_stability_spec(1.0)   # |T| <= 1: GM >= 2 (6.02 dB), PM >= 60 deg
+    >>> round(10 ** (gm / 20), 6), round(pm, 6)
+    (2.0, 60.0)
+    >>> gm, pm = margins_from_stability_spec(2.0, kind="sensitivity")   # |S| <= 2: GM >= 2, PM >= 29 deg
+    >>> round(10 ** (gm / 20), 6), round(pm, 2)
+    (2.0, 28.96)
     """
     d = float(positive("delta", delta))
     if kind == "stability":
@@ -363,9 +433,14 @@ class BandedWeight:
     Parameters
     ----------
     inside, outside : float
-        Linear weights (> 0) inside and outside the band.
+        Linear weights [-] (> 0) inside and outside the band.
     band : tuple of float
-        ``(lo, hi)`` in rad/s, inclusive.
+        ``(lo, hi)`` [rad/s], inclusive.
+
+    Raises
+    ------
+    ValueError
+        If a weight is not finite and positive, or ``band`` is not ``(lo, hi)`` with ``0 <= lo <= hi``.
 
     Examples
     --------
