@@ -52,7 +52,6 @@ PENDING = {
     # QFT toolbox (paper 01), apart from qft.examples
     "mechrepro.qft.bounds",  # 43 gaps
     "mechrepro.qft.design",  # 8 gaps
-    "mechrepro.qft.verification",  # 5 gaps
     # paper 03 (rotor model)
     "mechrepro.rotor",  # 29 gaps
 }

@@ -35,32 +35,46 @@ __all__ = ["Verification", "critical_frequencies", "verify"]
 
 @dataclass(frozen=True, eq=False)
 class Verification:
-    """Result of :func:`verify`.
+    """Result of :func:`verify`: per specification and plant the worst violation, where it is, and stability.
 
-    Attributes
+    Built by :func:`verify`; the constructor does not check its arguments.
+
+    Parameters
     ----------
     violations : dict
-        Specification name -> (n_p,) worst violation of each plant: dB for
-        frequency-domain specs, output units for the step envelope, percent for
-        overshoot, seconds for settling time; <= the tolerance means met.
+        Specification name -> (n_p,) worst violation of each plant: [dB] for
+        frequency-domain specs, [output units] for the step envelope, [%] for
+        overshoot, [s] for settling time; <= the tolerance means met.
     worst_at : dict
         Specification name -> (n_p,) where each plant's worst violation is:
-        frequency in rad/s for frequency-domain specs, time in s for the step envelope.
+        frequency [rad/s] for frequency-domain specs, time [s] for the time-domain checks.
     stable : numpy.ndarray
         (n_p,) closed-loop stability of each plant (state-space eigenvalues).
     tolerances : dict
-        Specification name -> tolerance (dB for frequency-domain specs).
+        Specification name -> tolerance (in the unit of its violation; [dB] for frequency-domain specs).
     curves : dict
-        Specification name -> ``(omega, worst_db, hi_db, lo_db, best_db)``: on the check grid the largest
-        (and, for tracking, the smallest) closed-loop magnitude over the plants and the limits, dB.
+        Specification name -> ``(omega, worst_db, hi_db, lo_db, best_db)``: on the check grid [rad/s] the largest
+        (and, for tracking, the smallest) closed-loop magnitude over the plants and the limits [dB].
     margins : numpy.ndarray or None
-        (n_p, 2) gain margin (dB) and phase margin (deg) of each plant's loop, over all its crossovers
+        (n_p, 2) gain margin [dB] and phase margin [deg] of each plant's loop, over all its crossovers
         (``control.stability_margins(..., returnall=True)``: the smallest gain change, up or down, and the
         smallest phase distance to -180 deg that would destabilise).
     responses : tuple or None
         ``(t, y)`` step responses of ``F T_i`` with ``y`` of shape (n_p, n_t), when time checks were made.
     specs : dict
         Specification name -> the :class:`~mechrepro.qft.specs.Spec` checked under that name.
+
+    References
+    ----------
+    Borghesani, Chait and Yaniv (2003), *QFT Toolbox User's Guide*, ch. 3 "Analysis" (``chksiso``).
+
+    Examples
+    --------
+    >>> v = Verification(violations={"stability |T| (dB)": np.array([-1.0, 0.5])}, worst_at={
+    ...     "stability |T| (dB)": np.array([2.0, 3.0])}, stable=np.array([True, True]),
+    ...     tolerances={"stability |T| (dB)": 0.01})
+    >>> v.passed, v.plant_passed().tolist(), v.worst("stability |T| (dB)")
+    (False, [True, False], (0.5, 1, 3.0))
     """
 
     violations: dict
@@ -78,7 +92,13 @@ class Verification:
         return bool(np.all(self.plant_passed()))
 
     def plant_passed(self) -> np.ndarray:
-        """(n_p,) True where a plant is stable and meets every specification."""
+        """(n_p,) True where a plant is stable and meets every specification.
+
+        Returns
+        -------
+        numpy.ndarray
+            (n_p,) booleans: stable and every violation <= its tolerance (0 when none is recorded).
+        """
         ok = self.stable.copy()
         for k, v in self.violations.items():
             ok &= v <= self.tolerances.get(k, 0.0)
@@ -95,11 +115,16 @@ class Verification:
         Returns
         -------
         violation : float
-            dB (or output units, %, s for the time-domain checks); <= tolerance: met.
+            [dB] (or [output units], [%], [s] for the time-domain checks); <= tolerance: met.
         plant : int
-            Index of the plant.
+            Index of the plant (the first of equal worst ones).
         where : float
-            Its worst frequency (rad/s) or time (s).
+            Its worst frequency [rad/s] or time [s].
+
+        Raises
+        ------
+        ValueError
+            If no specification of that name was checked.
         """
         if name not in self.violations:
             raise ValueError(f"no specification {name!r} was checked; checked: {sorted(self.violations)}")
@@ -108,7 +133,21 @@ class Verification:
         return float(v[i]), i, float(self.worst_at[name][i])
 
     def table(self):
-        """pandas DataFrame: one row per plant, the worst violation of each spec, stability and pass."""
+        """pandas DataFrame: one row per plant, the worst violation of each spec, stability and pass.
+
+        Returns
+        -------
+        pandas.DataFrame
+            Index ``plant``; columns ``stable``, one per specification (its worst violation), the margins
+            ``gain margin (dB)`` and ``phase margin (deg)`` when computed, and ``passed``.
+
+        Examples
+        --------
+        >>> v = Verification(violations={"noise |T| (dB)": np.array([-2.0])}, worst_at={"noise |T| (dB)":
+        ...     np.array([5.0])}, stable=np.array([True]), tolerances={"noise |T| (dB)": 0.0})
+        >>> v.table().columns.tolist()
+        ['stable', 'noise |T| (dB)', 'passed']
+        """
         import pandas as pd
 
         df = pd.DataFrame({"stable": self.stable, **self.violations})
@@ -119,7 +158,23 @@ class Verification:
         return df
 
     def summary(self) -> str:
-        """A readable report: verdict, stability, and per spec the worst plant and where."""
+        """A readable report: verdict, stability, and per spec the worst plant and where.
+
+        Returns
+        -------
+        str
+            Lines: ``PASSED``/``FAILED``, the count of stable plants, per specification the worst violation,
+            its plant, frequency [rad/s] or time [s] and tolerance, and the smallest margins [dB], [deg].
+
+        Examples
+        --------
+        >>> v = Verification(violations={"noise |T| (dB)": np.array([-2.0])}, worst_at={"noise |T| (dB)":
+        ...     np.array([5.0])}, stable=np.array([True]), tolerances={"noise |T| (dB)": 0.0})
+        >>> print(v.summary())
+        QFT verification: PASSED
+          closed-loop stable plants: 1/1
+          noise |T| (dB)                 worst   -2.0000 (plant 0 at 5 rad/s), tolerance 0
+        """
         lines = [f"QFT verification: {'PASSED' if self.passed else 'FAILED'}",
                  f"  closed-loop stable plants: {int(self.stable.sum())}/{self.stable.size}"]
         for k in self.violations:
@@ -178,7 +233,7 @@ def _plants(plants, delay, pade_order) -> _Plants:
 
 def critical_frequencies(systems: Sequence, *, max_damping: float = 0.7, neighbours: bool = True,
                          real: bool = True, spacing: float = 0.0) -> np.ndarray:
-    """Natural frequencies (rad/s) of the lightly damped poles and zeros of some systems, with neighbours.
+    """Natural frequencies [rad/s] of the lightly damped poles and zeros of some systems, with neighbours.
 
     A lightly damped pair ``ω_n, ζ`` makes a peak of width about ``2ζω_n``; the
     frequencies ``ω_n (1 + ζ)^k`` for ``k = -2..2`` are returned for each pair with
@@ -191,18 +246,23 @@ def critical_frequencies(systems: Sequence, *, max_damping: float = 0.7, neighbo
     systems : sequence of control LTI
         SISO systems.
     max_damping : float
-        Damping ratio below which a complex pair gets its neighbourhood sampled.
+        Damping ratio [-] below which a complex pair gets its neighbourhood sampled.
     neighbours : bool
         Include ``ω_n (1 + ζ)^{±1}`` and ``ω_n (1 + ζ)^{±2}``.
     real : bool
         Include the magnitudes of the other poles and zeros.
     spacing : float
-        Merge frequencies closer than this relative spacing (0: only exact duplicates).
+        Merge frequencies closer than this relative spacing [-] (0: only exact duplicates).
 
     Returns
     -------
     numpy.ndarray
-        Sorted unique positive frequencies, rad/s.
+        Sorted unique positive frequencies [rad/s].
+
+    Raises
+    ------
+    ValueError
+        If a system is not a SISO continuous-time transfer function or state-space system.
 
     Examples
     --------
@@ -368,30 +428,36 @@ def verify(plants, G, F=None, *, specs: Sequence[Spec] | None = None, stability=
     specs : sequence of Spec, optional
         The specifications to check; the keywords below add to them.
     stability : float, array_like, callable or control LTI, optional
-        δ1 of ``|T| <= δ1`` at every frequency.
-    sensitivity, sensitivity_range : optional
-        δ2 of ``|S| <= δ2`` and the band ``(lo, hi)`` in rad/s where it applies.
-    upper, lower, tracking_range : optional
-        Tracking models B_U, B_L of ``B_L <= |F T| <= B_U`` and its band (rad/s).
-    input_disturbance, input_disturbance_range, control_effort, control_effort_range, noise, noise_range : optional
-        Weights and bands of ``|P S|``, ``|G S|`` and ``|T|`` (sensor noise) specifications.
+        δ1 [-] of ``|T| <= δ1`` at every frequency (a :class:`~mechrepro.qft.specs.Spec` weight).
+    sensitivity : float, array_like, callable or control LTI, optional
+        δ2 [-] of ``|S| <= δ2``.
+    sensitivity_range : tuple of float, optional
+        The band ``(lo, hi)`` [rad/s] where the sensitivity spec applies.
+    upper, lower : float, array_like, callable or control LTI, optional
+        Tracking models B_U, B_L of ``B_L <= |F T| <= B_U`` (given together).
+    tracking_range : tuple of float, optional
+        The tracking band ``(lo, hi)`` [rad/s].
+    input_disturbance, control_effort, noise : float, array_like, callable or control LTI, optional
+        Weights [-] of the ``|P S|``, ``|G S|`` and ``|T|`` (sensor noise) specifications.
+    input_disturbance_range, control_effort_range, noise_range : tuple of float, optional
+        Their bands ``(lo, hi)`` [rad/s].
     omega : array_like, optional
-        The frequency grid (rad/s) for all specs, each restricted to its band. Default:
+        The frequency grid [rad/s] for all specs, each restricted to its band. Default:
         ``points_per_decade`` log-spaced points over each spec's band (for the
         stability spec, from a hundredth of the lowest to a hundred times the highest
         characteristic frequency of the specs, plants and controller), plus the
         neighbourhoods of lightly damped poles and zeros (:func:`critical_frequencies`).
         Each plant's worst frequency is then refined by successive zooms.
     t : array_like, optional
-        Times (s, increasing from >= 0) for step responses: with tracking models, the
+        Times [s] (increasing from >= 0) for step responses: with tracking models, the
         step response of ``F T_i`` must lie between those of B_L and B_U.
     step_tolerance : float
-        Allowed excursion outside the step envelope (output units, for a unit step).
+        Allowed excursion outside the step envelope [output units, for a unit step].
     overshoot_max, settling_time_max : float, optional
-        Limits on the overshoot (%) and the 2 % settling time (s) of ``F T_i``
+        Limits on the overshoot [%] and the 2 % settling time [s] of ``F T_i``
         (``control.step_info``).
     tol_db : float
-        Tolerance of the frequency-domain specifications, dB (the stated numerical
+        Tolerance of the frequency-domain specifications [dB] (the stated numerical
         tolerance: a design that meets a spec to within it passes).
     tracking : str
         ``"band"`` (default): ``B_L <= |F T_i| <= B_U`` (``"tracking |FT| (dB)"``);
@@ -399,7 +465,7 @@ def verify(plants, G, F=None, *, specs: Sequence[Spec] | None = None, stability=
         designed, ``max_j dB|T_j| - min_j dB|T_j| <= dB|B_U| - dB|B_L|`` (``"tracking
         spread (dB)"``; each plant's value is its excess over the lowest plant).
     delay : float or array_like, optional
-        Time delay of each plant of a list (s); a Templates carries its own.
+        Time delay of each plant of a list [s]; a Templates carries its own.
     pade_order : int
         Order of the Padé approximant of a delay in the stability check and the step responses.
     points_per_decade : int
@@ -416,7 +482,10 @@ def verify(plants, G, F=None, *, specs: Sequence[Spec] | None = None, stability=
     Raises
     ------
     ValueError
-        For an empty plant set, bad systems, or a band with no frequency of ``omega``.
+        For an empty plant set, bad systems, a delay given with a Templates, a plant set without transfer
+        functions, a bad ``tracking``, ``t`` or tolerance, a tracking model given without the other, two
+        specifications of the same name, time-domain envelopes from tracking models that are not LTI systems,
+        or a band with no frequency of ``omega``.
 
     References
     ----------
