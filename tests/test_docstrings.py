@@ -51,7 +51,6 @@ PENDING = {
     "mechrepro.hydraulics.valve",  # 9 gaps
     # QFT toolbox (paper 01), apart from qft.examples
     "mechrepro.qft.bounds",  # 43 gaps
-    "mechrepro.qft.design",  # 8 gaps
     # paper 03 (rotor model)
     "mechrepro.rotor",  # 29 gaps
 }

@@ -71,12 +71,23 @@ def nominal_loop(tpl: Templates, G, omega=None) -> np.ndarray:
     G : control LTI
         The controller.
     omega : array_like, optional
-        Frequencies in rad/s (default the template's).
+        Frequencies [rad/s] (default the template's).
 
     Returns
     -------
     numpy.ndarray
-        Complex nominal-loop response.
+        Complex nominal-loop response, one value per frequency.
+
+    Raises
+    ------
+    ValueError
+        If ``tpl`` is not a :class:`~mechrepro.qft.plants.Templates`, or ``omega`` is not a non-empty 1-D array
+        of positive finite frequencies (or the template cannot be evaluated there).
+
+    References
+    ----------
+    Borghesani, Chait and Yaniv (2003), *QFT Toolbox User's Guide*, ch. 3 ("Design (Loop Shaping)": the nominal
+    loop ``L0 = P0 G`` shaped against the bounds).
 
     Examples
     --------
@@ -96,12 +107,12 @@ def nominal_loop(tpl: Templates, G, omega=None) -> np.ndarray:
 
 
 def design_frequencies(lo: float, hi: float, n: int = 36) -> np.ndarray:
-    """``n`` log-spaced design frequencies from ``lo`` to ``hi`` (rad/s), rounded to 4 significant digits.
+    """``n`` log-spaced design frequencies from ``lo`` to ``hi`` [rad/s], rounded to 4 significant digits.
 
     Parameters
     ----------
     lo, hi : float
-        Band, rad/s (0 < lo <= hi).
+        Band [rad/s] (0 < lo <= hi).
     n : int
         Number of frequencies (about 8 per decade is dense enough for smooth plants;
         lightly damped plants need their resonances added).
@@ -109,6 +120,16 @@ def design_frequencies(lo: float, hi: float, n: int = 36) -> np.ndarray:
     Returns
     -------
     numpy.ndarray
+        Sorted unique frequencies [rad/s] (fewer than ``n`` if rounding merges some).
+
+    Raises
+    ------
+    ValueError
+        If ``lo`` or ``hi`` is not finite and positive, ``hi < lo``, or ``n < 1``.
+
+    References
+    ----------
+    Borghesani, Chait and Yaniv (2003), *QFT Toolbox User's Guide*, ch. 3 ("Choosing Frequencies").
 
     Examples
     --------
@@ -138,30 +159,34 @@ def _padded(tfs) -> tuple[np.ndarray, np.ndarray]:
 
 @dataclass(frozen=True, eq=False)
 class ControllerDesign:
-    """Result of :func:`design_controller`.
+    """Result of :func:`design_controller`: the controller, its cost, stability and the verification's verdict.
 
-    Attributes
+    Built by :func:`design_controller`; the constructor does not check its arguments.
+
+    Parameters
     ----------
     G : control.TransferFunction
         The controller.
     structure : Structure
         Its structure.
     parameters : dict
-        ``gain``, ``zeros`` and ``poles`` (rad/s), ``complex_zeros`` and ``complex_poles``
-        (``(ω, ζ)`` pairs), ``notches`` (``(ω, ζ_z, ζ_p)``), ``lead_lags`` (``(z, p)``).
+        ``gain``, ``zeros`` and ``poles`` [rad/s], ``complex_zeros`` and ``complex_poles``
+        (``(ω, ζ)`` pairs, ω [rad/s]), ``notches`` (``(ω, ζ_z, ζ_p)``), ``lead_lags`` (``(z, p)`` [rad/s]).
     omega : numpy.ndarray
-        All bound frequencies used (rad/s), the refinements included.
+        All bound frequencies used [rad/s], the refinements included.
     violations : numpy.ndarray
         At each frequency of ``omega``, the worst excess over all plants of the
-        specifications bounded there (closed-loop dB over the limit; for tracking the
+        specifications bounded there (closed-loop [dB] over the limit; for tracking the
         spread over the allowed spread; <= 0: met). This is what the bounds encode,
         evaluated at the loop's exact phase rather than on the bounds' phase grid.
     cost_db : float
-        ``|G(j omega_hf)|`` in dB, the cost of feedback.
+        ``|G(j omega_hf)|`` [dB], the cost of feedback.
     omega_hf : float
-        Frequency of the cost, rad/s.
-    stable, robustly_stable : bool
-        Closed-loop stability of the nominal plant and of all plants (state space).
+        Frequency of the cost [rad/s].
+    stable : bool
+        Closed-loop stability of the nominal plant (state space).
+    robustly_stable : bool or None
+        Closed-loop stability of all plants (None when ``robust_stability`` was not asked for).
     success : bool
         True only if the dense verification passed.
     message : str
@@ -172,10 +197,15 @@ class ControllerDesign:
         The bounds the final search used (dense, refined).
     tightest : tuple
         ``(omega, violation_db, spec)``: the specification whose worst plant is closest
-        to (or furthest beyond) its limit in the verification, where, and by how much
-        (dB; <= 0 is the margin left).
+        to (or furthest beyond) its limit in the verification, where [rad/s], and by how much
+        ([dB]; <= 0 is the margin left).
     refinements : tuple
-        Frequencies (rad/s) added by the refinement, in order.
+        Frequencies [rad/s] added by the refinement, in order.
+
+    References
+    ----------
+    Horowitz (1993), *Quantitative Feedback Design Theory*, ch. 5 (loop shaping, cost of feedback); Borghesani,
+    Chait and Yaniv (2003), *QFT Toolbox User's Guide*, ch. 3.
     """
 
     G: control.TransferFunction
@@ -201,16 +231,24 @@ class ControllerDesign:
 
     @property
     def zeros(self) -> np.ndarray:
-        """Real zeros' corner frequencies, rad/s."""
+        """Real zeros' corner frequencies [rad/s]."""
         return np.asarray(self.parameters["zeros"], float)
 
     @property
     def poles(self) -> np.ndarray:
-        """Real poles' corner frequencies, rad/s."""
+        """Real poles' corner frequencies [rad/s]."""
         return np.asarray(self.parameters["poles"], float)
 
     def summary(self) -> str:
-        """A readable report of the controller, its cost, stability and where it is tight."""
+        """A readable report of the controller, its cost, stability and where it is tight.
+
+        Returns
+        -------
+        str
+            Lines: verdict and message, structure and gain, the element parameters [rad/s], the cost [dB] at
+            :attr:`omega_hf`, stability, the tightest specification, the bound frequencies and refinements, and
+            the verification's own summary.
+        """
         p = self.parameters
         lines = [f"QFT controller ({'met' if self.success else 'NOT MET'}: {self.message})",
                  f"  structure: {self.structure.describe()}; gain k = {self.gain:.6g}"]
@@ -364,8 +402,9 @@ def design_controller(tpl: Templates, bounds: Bounds, structure="pi-pole", *, pl
                       maxiter: int = 400, popsize: int = 20, restarts: int = 2, n_omega: int | None = 36,
                       phase_step: float | None = 0.5, refine: int = 4, tol_db: float = 0.01,
                       hf_decades: float = 1.5, pade_order: int = 8) -> ControllerDesign:
-    """Automatic loop shaping: the controller of a given structure meeting all bounds with the least
-    high-frequency gain, verified on every plant at every frequency.
+    """Automatic loop shaping: the least high-frequency-gain controller of a structure meeting all bounds.
+
+    The result is verified on every plant at every frequency (see the module docstring for the steps).
 
     Parameters
     ----------
@@ -386,17 +425,17 @@ def design_controller(tpl: Templates, bounds: Bounds, structure="pi-pole", *, pl
     robust_stability : bool
         Require every plant's closed loop stable (else the nominal one only).
     omega_hf : float, optional
-        Frequency of the cost ``|G(j omega_hf)|``, rad/s (default 10 times the highest
+        Frequency of the cost ``|G(j omega_hf)|`` [rad/s] (default 10 times the highest
         frequency of ``bounds``).
     margin_db : float
-        Clearance from the bounds required in the search, dB of ``|L0|``.
-    gain_range : tuple
-        Search range of the gain ``k``.
-    corner_range : tuple, optional
-        Search range of all corner and natural frequencies, rad/s (default
+        Clearance from the bounds required in the search [dB of ``|L0|``].
+    gain_range : tuple of float
+        Search range ``(lo, hi)`` of the gain ``k`` [controller units times s^r].
+    corner_range : tuple of float, optional
+        Search range of all corner and natural frequencies [rad/s] (default
         ``(min ω / 100, max ω * 100)`` of ``bounds``).
-    zeta_range : tuple
-        Search range of damping ratios.
+    zeta_range : tuple of float
+        Search range of damping ratios [-].
     seed, maxiter, popsize, restarts : int
         Differential evolution settings; while no feasible design is found the search
         is repeated up to ``restarts`` times with seeds ``seed + 1, ...``.
@@ -405,14 +444,14 @@ def design_controller(tpl: Templates, bounds: Bounds, structure="pi-pole", *, pl
         each specification's bounds are computed (within its own band); None or 0:
         only the frequencies of ``bounds`` (and refinements).
     phase_step : float or None
-        Phase grid (deg) of the bounds used by the search, recomputed from the specs
+        Phase grid step [deg] of the bounds used by the search, recomputed from the specs
         (a fine grid keeps the interpolation between grid phases at the steep sides of
         the bounds from over-estimating violations); None: the grid of ``bounds``.
     refine : int
         Maximum number of refinements (a bound added at the worst frequency of a
         failed verification, then a new search from the last design).
     tol_db : float
-        Tolerance of the verification, dB.
+        Tolerance of the verification [dB].
     hf_decades : float
         For a specification over all frequencies (stability): its bounds are computed
         up to ``hf_decades`` decades above the highest given frequency (8 per decade,
@@ -430,7 +469,9 @@ def design_controller(tpl: Templates, bounds: Bounds, structure="pi-pole", *, pl
     Raises
     ------
     ValueError
-        For inconsistent inputs (no rational plants, wrong plant count, bad ranges).
+        For inconsistent inputs: ``tpl`` or ``bounds`` of the wrong type, an unknown structure, no rational
+        plants, a wrong plant count, or a range, ``phase_step``, ``omega_hf``, ``margin_db`` or ``tol_db`` out of
+        range.
 
     References
     ----------
@@ -438,6 +479,8 @@ def design_controller(tpl: Templates, bounds: Bounds, structure="pi-pole", *, pl
 
     Examples
     --------
+    A lead controller for ``k/(s(s + 1))`` with ``k`` from 1 to 4:
+
     >>> from mechrepro.qft import templates, grid, stability_bound
     >>> tpl = templates(lambda s, k: k / (s * (s + 1)), grid(k=(1, 4, 3)), [0.5, 2.0, 8.0])
     >>> d = design_controller(tpl, stability_bound(tpl, 1.3, phase_step=2.0), "lead", n_omega=12, maxiter=60)
@@ -564,23 +607,30 @@ def _parameters(st: Structure, x) -> dict:
 
 @dataclass(frozen=True, eq=False)
 class PrefilterDesign:
-    """Result of :func:`design_prefilter`.
+    """Result of :func:`design_prefilter`: the prefilter and its tracking margin per frequency.
 
-    Attributes
+    Built by :func:`design_prefilter`; the constructor does not check its arguments.
+
+    Parameters
     ----------
     F : control.TransferFunction
         The prefilter (unit DC gain).
     structure : str
         ``"first-order"`` or ``"second-order"``.
     params : dict
-        ``a`` (rad/s) or ``omega_n`` (rad/s) and ``zeta``.
+        ``a`` [rad/s], or ``omega_n`` [rad/s] and ``zeta`` [-].
     omega : numpy.ndarray
-        Frequencies of the margins (the dense grid over the tracking band), rad/s.
+        Frequencies of the margins (the dense grid over the tracking band) [rad/s].
     margins : numpy.ndarray
-        Tracking margin per frequency (dB, >= 0 met):
+        Tracking margin per frequency [dB] (>= 0 met):
         ``min(|F|dB - (B_L dB - min_i|T_i|dB), (B_U dB - max_i|T_i|dB) - |F|dB)``.
     success : bool
         True if the worst margin is at least minus the tolerance.
+
+    References
+    ----------
+    Horowitz (1993), *Quantitative Feedback Design Theory* (the prefilter of a two-degree-of-freedom design);
+    Borghesani, Chait and Yaniv (2003), *QFT Toolbox User's Guide*, ch. 5 (Example 2) and ch. 6 (``pfshape``).
     """
 
     F: control.TransferFunction
@@ -592,16 +642,23 @@ class PrefilterDesign:
 
     @property
     def worst_margin(self) -> float:
-        """The smallest tracking margin over the grid, dB."""
+        """The smallest tracking margin over the grid [dB]."""
         return float(self.margins.min())
 
     @property
     def worst_omega(self) -> float:
-        """Frequency of the smallest margin, rad/s."""
+        """Frequency of the smallest margin [rad/s]."""
         return float(self.omega[int(np.argmin(self.margins))])
 
     def summary(self) -> str:
-        """A readable report."""
+        """A readable report: structure, verdict, parameters and the worst margin.
+
+        Returns
+        -------
+        str
+            One line: the structure, ``met``/``NOT MET``, the parameters, the worst tracking margin [dB] and its
+            frequency [rad/s], and the size of the grid.
+        """
         p = ", ".join(f"{k} = {v:.6g}" for k, v in self.params.items())
         return (f"QFT prefilter ({self.structure}, {'met' if self.success else 'NOT MET'}): {p}; worst tracking "
                 f"margin {self.worst_margin:.3f} dB at {self.worst_omega:.4g} rad/s over {self.omega.size} "
@@ -637,21 +694,32 @@ def design_prefilter(plants, G, upper, lower, omega, *, structure: str = "second
     upper, lower : control LTI, callable or array_like
         The tracking models B_U, B_L (arrays: linear magnitudes at ``omega``, interpolated between).
     omega : array_like
-        Tracking frequencies (rad/s); the margins are maximised over ``n_omega``
+        Tracking frequencies [rad/s]; the margins are maximised over ``n_omega``
         log-spaced frequencies from their smallest to their largest, plus these.
     structure : str
         ``"first-order"`` ``F = a/(s + a)`` or ``"second-order"`` ``F = ω_n²/(s² + 2ζω_n s + ω_n²)``.
     n_omega : int
-        Density of the check grid.
+        Density of the check grid (number of log-spaced frequencies).
     tol_db : float
-        Tolerance: ``success`` if the worst margin is at least ``-tol_db`` (the controller's
+        Tolerance [dB]: ``success`` if the worst margin is at least ``-tol_db`` (the controller's
         design can leave a spread exactly equal to the allowed one, hence zero margin).
 
     Returns
     -------
     PrefilterDesign
-        The parameters maximise the worst margin (dB) over the dense grid by a grid
+        The parameters maximise the worst margin [dB] over the dense grid by a grid
         search then a bounded Nelder-Mead refinement (deterministic).
+
+    Raises
+    ------
+    ValueError
+        If ``omega`` is bad, ``plants`` is empty, a tracking model cannot be evaluated as a positive finite
+        magnitude, ``n_omega`` is not positive, ``tol_db`` is negative, or ``structure`` is unknown.
+
+    References
+    ----------
+    Horowitz (1993), *Quantitative Feedback Design Theory*; Borghesani, Chait and Yaniv (2003), *QFT Toolbox
+    User's Guide*, ch. 5 (Example 2, the tracking design) and ch. 6 (``pfshape``).
 
     Examples
     --------

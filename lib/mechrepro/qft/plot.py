@@ -123,9 +123,9 @@ def plot_nichols(tpl: Templates | None = None, bounds: Bounds | None = None, loo
 
     References
     ----------
-    Borghesani, Chait and Yaniv (2003), *QFT Toolbox User's Guide*, ch. 3 (Nichols-chart loop shaping with
-    bounds, Figs. 21-26) and ch. 6 (``plotbnds``, ``lpshape``); I. M. Horowitz (1993), *Quantitative Feedback
-    Design Theory (QFT)*, QFT Publications, ch. 2 (templates and bounds on the Nichols chart).
+    Borghesani, Chait and Yaniv (2003), *QFT Toolbox User's Guide*, ch. 3 ("Design (Loop Shaping)" on the
+    Nichols chart) and ch. 6 (``plotbnds``, ``lpshape``); I. Horowitz (1993), *Quantitative Feedback Design
+    Theory (QFT)*, QFT Publications, ch. 2 (templates).
 
     Examples
     --------
