@@ -50,7 +50,6 @@ PENDING = {
     "mechrepro.hydraulics.system",  # 8 gaps
     "mechrepro.hydraulics.valve",  # 9 gaps
     # QFT toolbox (paper 01), apart from qft.examples
-    "mechrepro.qft.bounds",  # 43 gaps
     # paper 03 (rotor model)
     "mechrepro.rotor",  # 29 gaps
 }

@@ -60,14 +60,16 @@ __all__ = ["Bounds", "bound", "bound_violation", "compute_bounds", "control_effo
 class Bounds:
     """QFT bounds on the nominal loop ``L0(jω)`` on the Nichols chart.
 
-    Attributes
+    Built by the bound functions of this module; the constructor does not check its arguments.
+
+    Parameters
     ----------
     omega : numpy.ndarray
-        (n_w,) frequencies, rad/s.
+        (n_w,) frequencies [rad/s].
     phase : numpy.ndarray
-        (n_phi,) phase grid of the nominal loop, deg, -360..0 inclusive (evenly spaced).
+        (n_phi,) phase grid of the nominal loop [deg], -360..0 inclusive (evenly spaced).
     forbidden : numpy.ndarray
-        (n_w, n_phi, n_k, 2) forbidden intervals ``(lo, hi)`` of ``|L0|`` in dB;
+        (n_w, n_phi, n_k, 2) forbidden intervals ``(lo, hi)`` of ``|L0|`` [dB];
         ``lo = -inf`` for an open (lower) bound, ``hi = +inf`` where forbidden up to
         any magnitude, NaN padding where a phase has fewer than ``n_k`` intervals.
     name : str
@@ -76,6 +78,21 @@ class Bounds:
         The specification these bounds encode (None for a combination or a custom spec).
     parts : tuple of Bounds
         For an intersection (:func:`intersect`), the bounds it combines; else empty.
+
+    References
+    ----------
+    Horowitz (1993), *Quantitative Feedback Design Theory*, ch. 3-4; Borghesani, Chait and Yaniv (2003), *QFT
+    Toolbox User's Guide*, ch. 3 and 6 (``sisobnds``: bounds per frequency over a phase grid).
+
+    Examples
+    --------
+    >>> F = np.full((1, 5, 1, 2), np.nan)
+    >>> F[0, 2, 0] = (-3.0, 3.0)                       # forbidden from -3 to 3 dB at -180 deg only
+    >>> b = Bounds(np.array([1.0]), np.linspace(-360.0, 0.0, 5), F)
+    >>> b.lower_db.tolist(), b.upper_db.tolist()
+    ([[nan, nan, 3.0, nan, nan]], [[nan, nan, -3.0, nan, nan]])
+    >>> b.violation([-180.0], [1.0]).tolist(), b.violation([-180.0], [6.0]).tolist()
+    ([2.0], [-3.0])
     """
 
     omega: np.ndarray
@@ -100,12 +117,17 @@ class Bounds:
         Parameters
         ----------
         omega : float
-            A bound frequency, rad/s.
+            A bound frequency [rad/s] (relative tolerance 1e-9).
 
         Returns
         -------
         phase_deg, lo_db, hi_db : numpy.ndarray
-            The phase grid (deg) and the (n_phi, n_k) ends of the forbidden intervals of ``|L0|`` (dB).
+            The phase grid [deg] and the (n_phi, n_k) ends of the forbidden intervals of ``|L0|`` [dB].
+
+        Raises
+        ------
+        ValueError
+            If ``omega`` is not a bound frequency.
         """
         f = self.forbidden[self._k(omega)]
         return self.phase, f[..., 0], f[..., 1]
@@ -116,12 +138,18 @@ class Bounds:
         Parameters
         ----------
         omega : array_like
-            Bound frequencies, rad/s.
+            Bound frequencies [rad/s].
 
         Returns
         -------
         Bounds
             Those frequencies only; each part keeps the ones it has.
+
+        Raises
+        ------
+        ValueError
+            If ``omega`` is not a non-empty 1-D array of positive finite frequencies, or one of them is not a
+            bound frequency.
         """
         ws = check_omega(omega)
         ks = [self._k(w) for w in ws]
@@ -134,26 +162,28 @@ class Bounds:
 
     @property
     def lower_db(self) -> np.ndarray:
-        """(n_w, n_phi) top of the highest forbidden interval: the loop is allowed above it (NaN: no bound)."""
+        """(n_w, n_phi) top of the highest forbidden interval [dB]: the loop is allowed above it (NaN: no bound)."""
         hi = self.forbidden[..., 1]
         with np.errstate(all="ignore"):
             return np.where(np.all(np.isnan(hi), -1), np.nan, np.nanmax(np.where(np.isnan(hi), -np.inf, hi), -1))
 
     @property
     def upper_db(self) -> np.ndarray:
-        """(n_w, n_phi) bottom of the lowest forbidden interval: the loop is allowed below it
-        (-inf for an open bound, NaN: no bound)."""
+        """(n_w, n_phi) bottom of the lowest forbidden interval [dB]: the loop is allowed below it.
+
+        ``-inf`` for an open bound, NaN where there is no bound.
+        """
         lo = self.forbidden[..., 0]
         with np.errstate(all="ignore"):
             return np.where(np.all(np.isnan(lo), -1), np.nan, np.nanmin(np.where(np.isnan(lo), np.inf, lo), -1))
 
     def violation(self, phase_deg, mag_db, conservative: bool = True, *, index=None) -> np.ndarray:
-        """dB by which nominal-loop points violate the bounds (<= 0: outside every forbidden region).
+        """Distance [dB] by which nominal-loop points violate the bounds (<= 0: outside every forbidden region).
 
         Parameters
         ----------
         phase_deg, mag_db : array_like
-            Nominal-loop points (deg, dB), broadcast to shape (..., n): one point per
+            Nominal-loop points (phase [deg], gain [dB]), broadcast to shape (..., n): one point per
             bound frequency (or per entry of ``index``).
         conservative : bool
             Between two grid phases take the larger of the two neighbours' values
@@ -167,9 +197,15 @@ class Bounds:
         Returns
         -------
         numpy.ndarray
-            Inside a forbidden interval the distance (dB) to its nearer edge;
+            Inside a forbidden interval the distance [dB] to its nearer edge;
             outside, minus the distance to the nearest edge at that phase (``-inf``
             where no interval exists).
+
+        Raises
+        ------
+        ValueError
+            If the points' last axis does not have one entry per bound frequency (or per ``index``), or an
+            ``index`` is out of range.
         """
         from . import kernels  # numba: imported on first use
 
@@ -289,15 +325,16 @@ def lft_bound(tpl: Templates, coefficients: Callable, delta, *, omega=None, phas
         The plant set.
     coefficients : callable
         ``coefficients(P, omega)`` -> ``(A, B, C, D)``: complex arrays of shape
-        (n_p,) for the plant responses ``P`` (n_p,) at frequency ``omega`` (rad/s),
+        (n_p,) for the plant responses ``P`` (n_p,) at frequency ``omega`` [rad/s],
         with ``G`` the controller (so ``L = P G``). Example: input disturbance is
         ``(P, 0, 1, P)``.
     delta : float, array_like, callable or control LTI
-        The linear magnitude limit δ (see :func:`~mechrepro.qft.frequency.magnitude_spec`).
+        The linear magnitude limit δ [-] (see :func:`~mechrepro.qft.frequency.magnitude_spec`); ignored when
+        ``spec`` is given (its limits are used).
     omega : array_like, optional
-        Bound frequencies (rad/s), default the template's (others are evaluated if the template can).
+        Bound frequencies [rad/s], default the template's (others are evaluated if the template can).
     phase_step : float
-        Phase grid step, deg (must divide 360).
+        Phase grid step [deg] (must divide 360 deg into at least 4 steps).
     name : str
         Description.
     spec : Spec, optional
@@ -308,6 +345,12 @@ def lft_bound(tpl: Templates, coefficients: Callable, delta, *, omega=None, phas
     Bounds
         Exact forbidden intervals: for each plant ``|A + B G|² - δ²|C + D G|²`` is a
         quadratic in ``m = |L0|`` at each phase, solved in closed form.
+
+    Raises
+    ------
+    ValueError
+        If ``tpl`` is not a non-empty Templates, ``coefficients`` is not callable, ``omega`` is bad or cannot be
+        evaluated, ``delta`` is not a positive finite magnitude, or ``phase_step`` does not divide 360 deg.
 
     References
     ----------
@@ -361,24 +404,37 @@ def stability_bound(tpl: Templates, delta=1.2, *, omega=None, phase_step: float 
     tpl : Templates
         The plant set.
     delta : float, array_like, callable or control LTI
-        δ1, linear (1.2 ~ 1.58 dB: a gain margin of at least ``1 + 1/δ1`` and a phase
+        δ1 [-], linear (1.2 ~ 1.58 dB: a gain margin of at least ``1 + 1/δ1`` and a phase
         margin of at least ``2 asin(1/(2δ1))``, see
         :func:`~mechrepro.qft.specs.stability_spec_from_margins`).
     omega : array_like, optional
-        Bound frequencies, rad/s (default the template's).
+        Bound frequencies [rad/s] (default the template's; others are evaluated if the template can).
     phase_step : float
-        Phase grid step, deg.
-    band : tuple, optional
-        ``(lo, hi)`` rad/s where the spec applies (default: all frequencies).
+        Phase grid step [deg] (must divide 360 deg into at least 4 steps).
+    band : tuple of float, optional
+        ``(lo, hi)`` [rad/s] where the specification applies (default: all frequencies). It is recorded in
+        :attr:`Bounds.spec` (where :func:`~mechrepro.qft.verification.verify` checks it); the bounds are
+        computed at every frequency of ``omega`` (:func:`spec_bound` keeps only those inside the band).
     name : str, optional
-        Description.
-    mag_range, mag_step, tol_db
-        Accepted for compatibility with the grid-based bounds; not needed (the bound is exact).
+        Description (default :meth:`Spec.describe <mechrepro.qft.specs.Spec.describe>`).
+    mag_range : tuple of float, optional
+        Accepted for compatibility with the grid-based bounds (:func:`tracking_bound`, :func:`bound`) and
+        ignored: the bound is exact.
+    mag_step : float
+        Ignored, as ``mag_range`` [dB].
+    tol_db : float
+        Ignored, as ``mag_range`` [dB].
 
     Returns
     -------
     Bounds
         Closed bounds around the critical point (-180 deg, 0 dB) for δ1 > 1.
+
+    Raises
+    ------
+    ValueError
+        If ``tpl`` is not a non-empty :class:`~mechrepro.qft.plants.Templates`, ``omega`` is bad or cannot be
+        evaluated, ``phase_step`` does not divide 360 deg, or ``band`` or ``delta`` is malformed.
 
     References
     ----------
@@ -405,13 +461,35 @@ def sensitivity_bound(tpl: Templates, delta, *, omega=None, phase_step: float = 
     tpl : Templates
         The plant set.
     delta : float, array_like, callable or control LTI
-        δ2 (linear): for δ2 < 1 the bound is open (``lo = -inf``), the loop must lie above it.
-    omega, phase_step, band, name, mag_range, mag_step, tol_db
-        As in :func:`stability_bound`; the band defaults to the range of ``omega``.
+        δ2 [-] (linear): for δ2 < 1 the bound is open (``lo = -inf``), the loop must lie above it.
+    omega : array_like, optional
+        Bound frequencies [rad/s] (default the template's; others are evaluated if the template can).
+    phase_step : float
+        Phase grid step [deg] (must divide 360 deg into at least 4 steps).
+    band : tuple of float, optional
+        ``(lo, hi)`` [rad/s] where the specification applies (default: the range of ``omega``). It is recorded in
+        :attr:`Bounds.spec` (where :func:`~mechrepro.qft.verification.verify` checks it); the bounds are
+        computed at every frequency of ``omega`` (:func:`spec_bound` keeps only those inside the band).
+    name : str, optional
+        Description (default :meth:`Spec.describe <mechrepro.qft.specs.Spec.describe>`).
+    mag_range : tuple of float, optional
+        Accepted for compatibility with the grid-based bounds (:func:`tracking_bound`, :func:`bound`) and
+        ignored: the bound is exact.
+    mag_step : float
+        Ignored, as ``mag_range`` [dB].
+    tol_db : float
+        Ignored, as ``mag_range`` [dB].
 
     Returns
     -------
     Bounds
+        Open bounds (the loop must lie above) where δ2 < 1, closed ones around -1 where δ2 > 1.
+
+    Raises
+    ------
+    ValueError
+        If ``tpl`` is not a non-empty :class:`~mechrepro.qft.plants.Templates`, ``omega`` is bad or cannot be
+        evaluated, ``phase_step`` does not divide 360 deg, or ``band`` or ``delta`` is malformed.
 
     References
     ----------
@@ -438,13 +516,28 @@ def input_disturbance_bound(tpl: Templates, delta, *, omega=None, phase_step: fl
     tpl : Templates
         The plant set.
     delta : float, array_like, callable or control LTI
-        δ3 in the plant's output unit per input unit (linear).
-    omega, phase_step, band, name
-        As in :func:`sensitivity_bound`.
+        δ3 [plant output unit per input unit] (linear).
+    omega : array_like, optional
+        Bound frequencies [rad/s] (default the template's; others are evaluated if the template can).
+    phase_step : float
+        Phase grid step [deg] (must divide 360 deg into at least 4 steps).
+    band : tuple of float, optional
+        ``(lo, hi)`` [rad/s] where the specification applies (default: the range of ``omega``). It is recorded in
+        :attr:`Bounds.spec` (where :func:`~mechrepro.qft.verification.verify` checks it); the bounds are
+        computed at every frequency of ``omega`` (:func:`spec_bound` keeps only those inside the band).
+    name : str, optional
+        Description (default :meth:`Spec.describe <mechrepro.qft.specs.Spec.describe>`).
 
     Returns
     -------
     Bounds
+        Open bounds where ``|P_i|`` exceeds δ3 (the loop must be large enough there).
+
+    Raises
+    ------
+    ValueError
+        If ``tpl`` is not a non-empty :class:`~mechrepro.qft.plants.Templates`, ``omega`` is bad or cannot be
+        evaluated, ``phase_step`` does not divide 360 deg, or ``band`` or ``delta`` is malformed.
 
     References
     ----------
@@ -474,13 +567,28 @@ def control_effort_bound(tpl: Templates, delta, *, omega=None, phase_step: float
     tpl : Templates
         The plant set.
     delta : float, array_like, callable or control LTI
-        δ4 in the control unit per output unit (linear).
-    omega, phase_step, band, name
-        As in :func:`sensitivity_bound`.
+        δ4 [control unit per output unit] (linear).
+    omega : array_like, optional
+        Bound frequencies [rad/s] (default the template's; others are evaluated if the template can).
+    phase_step : float
+        Phase grid step [deg] (must divide 360 deg into at least 4 steps).
+    band : tuple of float, optional
+        ``(lo, hi)`` [rad/s] where the specification applies (default: the range of ``omega``). It is recorded in
+        :attr:`Bounds.spec` (where :func:`~mechrepro.qft.verification.verify` checks it); the bounds are
+        computed at every frequency of ``omega`` (:func:`spec_bound` keeps only those inside the band).
+    name : str, optional
+        Description (default :meth:`Spec.describe <mechrepro.qft.specs.Spec.describe>`).
 
     Returns
     -------
     Bounds
+        Forbidden regions reaching ``+inf`` where ``1/|P_i|`` exceeds δ4 (the loop must be small enough there).
+
+    Raises
+    ------
+    ValueError
+        If ``tpl`` is not a non-empty :class:`~mechrepro.qft.plants.Templates`, ``omega`` is bad or cannot be
+        evaluated, ``phase_step`` does not divide 360 deg, or ``band`` or ``delta`` is malformed.
 
     References
     ----------
@@ -510,13 +618,32 @@ def noise_bound(tpl: Templates, delta, *, omega=None, phase_step: float = 1.0, b
     tpl : Templates
         The plant set.
     delta : float, array_like, callable or control LTI
-        δ6 (linear).
-    omega, phase_step, band, name
-        As in :func:`sensitivity_bound`.
+        δ6 [-] (linear).
+    omega : array_like, optional
+        Bound frequencies [rad/s] (default the template's; others are evaluated if the template can).
+    phase_step : float
+        Phase grid step [deg] (must divide 360 deg into at least 4 steps).
+    band : tuple of float, optional
+        ``(lo, hi)`` [rad/s] where the specification applies (default: the range of ``omega``). It is recorded in
+        :attr:`Bounds.spec` (where :func:`~mechrepro.qft.verification.verify` checks it); the bounds are
+        computed at every frequency of ``omega`` (:func:`spec_bound` keeps only those inside the band).
+    name : str, optional
+        Description (default :meth:`Spec.describe <mechrepro.qft.specs.Spec.describe>`).
 
     Returns
     -------
     Bounds
+        For δ6 < 1, forbidden regions reaching ``+inf`` (the loop must lie below them).
+
+    Raises
+    ------
+    ValueError
+        If ``tpl`` is not a non-empty :class:`~mechrepro.qft.plants.Templates`, ``omega`` is bad or cannot be
+        evaluated, ``phase_step`` does not divide 360 deg, or ``band`` or ``delta`` is malformed.
+
+    References
+    ----------
+    Borghesani, Chait and Yaniv (2003), Table 1 (ptype 6).
 
     Examples
     --------
@@ -556,25 +683,40 @@ def tracking_bound(tpl: Templates, upper, lower, *, omega=None, phase_step: floa
     tpl : Templates
         The plant set.
     upper, lower : control LTI, callable or array_like
-        The tracking models B_U, B_L (transfer functions, callables of ω in rad/s, or
+        The tracking models B_U, B_L (transfer functions, callables of ω [rad/s], or
         linear magnitudes per bound frequency); ``upper`` must exceed ``lower`` at every
         bound frequency. The prefilter (:func:`~mechrepro.qft.design.design_prefilter`)
         later places the band of ``|T_i|`` between them.
-    omega, phase_step, band, name
-        As in :func:`sensitivity_bound`.
-    mag_range : tuple, optional
-        ``(lo_db, hi_db)`` search range of ``|L0|``; default a range per frequency
+    omega : array_like, optional
+        Bound frequencies [rad/s] (default the template's; others are evaluated if the template can).
+    phase_step : float
+        Phase grid step [deg] (must divide 360 deg into at least 4 steps).
+    band : tuple of float, optional
+        ``(lo, hi)`` [rad/s] where the specification applies (default: the range of ``omega``); recorded in
+        :attr:`Bounds.spec`, the bounds being computed at every frequency of ``omega``.
+    name : str, optional
+        Description (default ``"tracking"``).
+    mag_range : tuple of float, optional
+        ``(lo_db, hi_db)`` search range of ``|L0|`` [dB]; default a range per frequency
         outside which the spread provably keeps its sign: below it the spread is the
         template's own within 4.5 % of the allowed one, above it the spread is under
         45 % of the allowed one.
     mag_step : float
-        Grid step in dB; a forbidden sliver thinner than this between two grid points can be missed.
+        Grid step [dB]; a forbidden sliver thinner than this between two grid points can be missed.
     tol_db : float
-        Bisection tolerance of the bound's edges, dB.
+        Bisection tolerance of the bound's edges [dB].
 
     Returns
     -------
     Bounds
+        Typically open bounds at low frequency (the loop must be large enough for the spread to shrink).
+
+    Raises
+    ------
+    ValueError
+        If ``tpl`` is not a non-empty Templates, ``omega`` is bad, a tracking model is malformed, ``upper`` does
+        not exceed ``lower`` at some bound frequency, ``mag_step`` or ``tol_db`` is not positive, ``mag_range``
+        is not ``(lo, hi)`` with ``lo < hi``, or ``phase_step`` does not divide 360 deg.
 
     References
     ----------
@@ -641,25 +783,38 @@ def bound(tpl: Templates, spec: Callable, *, omega=None, phase_step: float = 1.0
         The plant set.
     spec : callable
         ``spec(L, w)`` receives ``L = L0 P_i/P0`` of shape (..., n_p) (all plants at
-        frequency ``w`` in rad/s for a batch of nominal loops ``L0``) and returns a
+        frequency ``w`` [rad/s] for a batch of nominal loops ``L0``) and returns a
         real margin of shape (...), positive where the specification is violated
         (a dB-like, continuous measure is best: it is root-found).
     omega : array_like, optional
-        Bound frequencies, rad/s (default the template's).
+        Bound frequencies [rad/s] (default the template's).
     phase_step : float
-        Phase grid step, deg.
-    mag_range : tuple
-        ``(lo_db, hi_db)`` magnitude grid of ``|L0|``.
+        Phase grid step [deg] (must divide 360 deg into at least 4 steps).
+    mag_range : tuple of float
+        ``(lo_db, hi_db)`` magnitude grid of ``|L0|`` [dB]; nothing is found outside it.
     mag_step : float
-        Grid step, dB; forbidden slivers thinner than it between two grid points can be missed.
+        Grid step [dB]; forbidden slivers thinner than it between two grid points can be missed.
     tol_db : float
-        Bisection tolerance, dB.
+        Bisection tolerance [dB].
     name : str
         Description.
 
     Returns
     -------
     Bounds
+        Forbidden intervals where ``spec > 0``, their edges located by bisection (``spec`` is not recorded:
+        :attr:`Bounds.spec` is None).
+
+    Raises
+    ------
+    ValueError
+        If ``tpl`` is not a non-empty Templates, ``spec`` is not callable or returns the wrong shape,
+        ``omega`` is bad, ``mag_range`` is not ``(lo, hi)`` with ``lo < hi``, ``mag_step`` or ``tol_db`` is not
+        positive, or ``phase_step`` does not divide 360 deg.
+
+    References
+    ----------
+    Horowitz (1993), *Quantitative Feedback Design Theory*, ch. 3-4 (bounds from templates and specifications).
 
     Examples
     --------
@@ -722,16 +877,27 @@ def spec_bound(tpl: Templates, spec: Spec, *, omega=None, phase_step: float = 1.
     spec : Spec
         The specification (its ``omega`` array weights are interpolated to the bound frequencies).
     omega : array_like, optional
-        Candidate frequencies, rad/s (default the template's); those outside the spec's band are dropped.
+        Candidate frequencies [rad/s] (default the template's); those outside the spec's band are dropped.
     phase_step : float
-        Phase grid step, deg.
-    **kw
-        ``mag_range``, ``mag_step``, ``tol_db`` for tracking.
+        Phase grid step [deg].
+    **kw : dict
+        ``mag_range``, ``mag_step``, ``tol_db`` for tracking (see :func:`tracking_bound`); ignored for the other
+        kinds (their bounds are exact).
 
     Returns
     -------
     Bounds
         With :attr:`Bounds.spec` set to ``spec``.
+
+    Raises
+    ------
+    ValueError
+        If ``spec`` is not a Spec, ``tpl`` is not a non-empty Templates, ``omega`` is bad, no candidate
+        frequency lies in the spec's band, or as the bound function of its kind.
+
+    References
+    ----------
+    Borghesani, Chait and Yaniv (2003), *QFT Toolbox User's Guide*, Table 1 and ch. 6 (``sisobnds``).
 
     Examples
     --------
@@ -777,6 +943,16 @@ def intersect(*bounds: Bounds) -> Bounds:
         At the union of the inputs' frequencies; :attr:`Bounds.parts` holds the
         inputs (flattened), so a design can still tell which specification each came from.
 
+    Raises
+    ------
+    ValueError
+        If no bounds are given, one is not a Bounds, or their phase grids differ.
+
+    References
+    ----------
+    Borghesani, Chait and Yaniv (2003), *QFT Toolbox User's Guide*, ch. 3 and 6 (grouping and intersecting the
+    bounds of several specifications before loop shaping).
+
     Examples
     --------
     >>> from mechrepro.qft import templates
@@ -815,14 +991,19 @@ def compute_bounds(tpl: Templates, specs: Sequence[Spec], *, phase_step: float =
     specs : sequence of Spec
         The specifications; each gets bounds at the template frequencies inside its band.
     phase_step : float
-        Phase grid step, deg.
-    **kw
-        Passed to :func:`spec_bound` (tracking grid options).
+        Phase grid step [deg].
+    **kw : dict
+        Passed to :func:`spec_bound` (tracking grid options: ``mag_range``, ``mag_step``, ``tol_db``).
 
     Returns
     -------
     Bounds
         :func:`intersect` of the specs' bounds.
+
+    Raises
+    ------
+    ValueError
+        If ``specs`` is empty, or as :func:`spec_bound` for one of them.
 
     Examples
     --------
@@ -849,13 +1030,18 @@ def bound_violation(bounds: Bounds, loop) -> np.ndarray:
     bounds : Bounds
         The bounds.
     loop : control LTI, callable or array_like
-        The nominal loop ``L0`` as a transfer function, a callable of ω (rad/s)
+        The nominal loop ``L0`` as a transfer function, a callable of ω [rad/s]
         returning complex values, or a complex array with one value per bound frequency.
 
     Returns
     -------
     numpy.ndarray
-        (n_w,) violation in dB (see :meth:`Bounds.violation`).
+        (n_w,) violation [dB] (see :meth:`Bounds.violation`).
+
+    Raises
+    ------
+    ValueError
+        If ``bounds`` is not a Bounds, or ``loop`` does not give one finite value per bound frequency.
 
     Examples
     --------
@@ -882,7 +1068,7 @@ def bound_violation(bounds: Bounds, loop) -> np.ndarray:
 
 
 def meets_bounds(bounds: Bounds, loop, tol_db: float = 0.0) -> bool:
-    """True if the nominal loop violates no bound by more than ``tol_db`` (dB) at any bound frequency.
+    """True if the nominal loop violates no bound by more than ``tol_db`` [dB] at any bound frequency.
 
     Parameters
     ----------
@@ -891,11 +1077,17 @@ def meets_bounds(bounds: Bounds, loop, tol_db: float = 0.0) -> bool:
     loop : control LTI, callable or array_like
         As in :func:`bound_violation`.
     tol_db : float
-        Tolerance, dB.
+        Tolerance [dB].
 
     Returns
     -------
     bool
+        Whether every entry of :func:`bound_violation` is at most ``tol_db``.
+
+    Raises
+    ------
+    ValueError
+        As :func:`bound_violation`.
 
     Examples
     --------
