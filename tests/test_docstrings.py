@@ -47,14 +47,6 @@ PENDING = {
     "mechrepro.hydraulics.stiffness",  # 20 gaps
     "mechrepro.hydraulics.system",  # 8 gaps
     "mechrepro.hydraulics.valve",  # 9 gaps
-    # QFT toolbox (paper 01), apart from qft.examples
-    "mechrepro.qft.bounds",  # 43 gaps
-    "mechrepro.qft.controllers",  # 5 gaps
-    "mechrepro.qft.design",  # 8 gaps
-    "mechrepro.qft.plants",  # 5 gaps
-    "mechrepro.qft.plot",  # 2 gaps
-    "mechrepro.qft.specs",  # 5 gaps
-    "mechrepro.qft.verification",  # 5 gaps
 }
 
 VALIDATION_CHECKS = {"finite", "nonnegative", "positive", "check_fields"}
