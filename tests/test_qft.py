@@ -509,3 +509,25 @@ def test_verify_step_responses_are_python_controls():
     for g, yi in zip(systems, y, strict=True):
         assert np.array_equal(yi, np.ravel(control.step_response(g, T=t).outputs))
     assert y[3, -1] == pytest.approx(1.0, abs=0.01) and y[5, 0] == 2.0  # settled at the DC gain; a pure gain
+
+
+def test_kind_bounds_honour_their_band():
+    """A bound asked for a band is computed inside it only, as spec_bound computes it (was: at every frequency)."""
+    tpl = qft.templates(lambda s, k: k / (s * (s + 1)), {"k": [1.0, 10.0]}, [0.1, 1.0, 10.0])
+    b = qft.sensitivity_bound(tpl, 0.3, band=(0.0, 1.0))
+    assert b.omega.tolist() == [0.1, 1.0]
+    assert b.omega.tolist() == qft.spec_bound(tpl, qft.Spec("sensitivity", 0.3, band=(0.0, 1.0))).omega.tolist()
+    np.testing.assert_array_equal(b.forbidden, qft.sensitivity_bound(tpl, 0.3, omega=[0.1, 1.0]).forbidden)
+    # per-frequency tracking limits are cut with the frequencies
+    t = qft.tracking_bound(tpl, [2.0, 1.5, 1.2], [0.5, 0.4, 0.1], band=(0.5, 20.0))
+    assert t.omega.tolist() == [1.0, 10.0]
+    np.testing.assert_array_equal(t.forbidden, qft.tracking_bound(tpl, [1.5, 1.2], [0.4, 0.1], omega=[1.0, 10.0]).forbidden)
+    with pytest.raises(ValueError, match="no bound frequency"):
+        qft.stability_bound(tpl, 1.2, band=(20.0, 30.0))
+
+
+def test_spec_bound_refuses_unknown_options():
+    tpl = qft.templates(lambda s, k: k / (s * (s + 1)), {"k": [1.0, 10.0]}, [0.1, 1.0])
+    qft.spec_bound(tpl, qft.Spec("stability", 1.2), mag_step=0.5)  # a tracking option: accepted, not needed
+    with pytest.raises(ValueError, match="mag_stpe"):
+        qft.spec_bound(tpl, qft.Spec("stability", 1.2), mag_stpe=0.5)

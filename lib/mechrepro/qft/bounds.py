@@ -379,8 +379,21 @@ def lft_bound(tpl: Templates, coefficients: Callable, delta, *, omega=None, phas
     return Bounds(omega=np.asarray(ws, float), phase=phase, forbidden=_stack(per_w, phase.size), name=name, spec=spec)
 
 
+def _in_band(tpl: Templates, omega, band, *weights):
+    """The bound frequencies inside ``band`` (all if None) and the weights given per frequency, cut alike."""
+    ws = tpl.omega if omega is None else check_omega(omega)
+    if band is None:
+        return ws, *weights
+    keep = Spec("stability", 1.0, band=band).applies(ws)
+    if not keep.any():
+        raise ValueError(f"no bound frequency lies in the band {tuple(band)}: omega = {ws.tolist()} rad/s")
+    cut = [np.asarray(x, float)[keep] if np.ndim(x) == 1 and np.size(x) == ws.size else x for x in weights]
+    return ws[keep], *cut
+
+
 def _kind_bound(kind: str, tpl, delta, omega, phase_step, band, name):
     tpl = _check_templates(tpl)
+    omega, delta = _in_band(tpl, omega, band, delta)
     ws, _ = _frequencies(tpl, omega)
     sp = Spec(kind, delta, band=band, omega=ws)
 
@@ -414,7 +427,7 @@ def stability_bound(tpl: Templates, delta=1.2, *, omega=None, phase_step: float 
     band : tuple of float, optional
         ``(lo, hi)`` [rad/s] where the specification applies (default: all frequencies). It is recorded in
         :attr:`Bounds.spec` (where :func:`~mechrepro.qft.verification.verify` checks it); the bounds are
-        computed at every frequency of ``omega`` (:func:`spec_bound` keeps only those inside the band).
+        computed only at the frequencies of ``omega`` inside it (as :func:`spec_bound`).
     name : str, optional
         Description (default :meth:`Spec.describe <mechrepro.qft.specs.Spec.describe>`).
     mag_range : tuple of float, optional
@@ -469,7 +482,7 @@ def sensitivity_bound(tpl: Templates, delta, *, omega=None, phase_step: float = 
     band : tuple of float, optional
         ``(lo, hi)`` [rad/s] where the specification applies (default: the range of ``omega``). It is recorded in
         :attr:`Bounds.spec` (where :func:`~mechrepro.qft.verification.verify` checks it); the bounds are
-        computed at every frequency of ``omega`` (:func:`spec_bound` keeps only those inside the band).
+        computed only at the frequencies of ``omega`` inside it (as :func:`spec_bound`).
     name : str, optional
         Description (default :meth:`Spec.describe <mechrepro.qft.specs.Spec.describe>`).
     mag_range : tuple of float, optional
@@ -524,7 +537,7 @@ def input_disturbance_bound(tpl: Templates, delta, *, omega=None, phase_step: fl
     band : tuple of float, optional
         ``(lo, hi)`` [rad/s] where the specification applies (default: the range of ``omega``). It is recorded in
         :attr:`Bounds.spec` (where :func:`~mechrepro.qft.verification.verify` checks it); the bounds are
-        computed at every frequency of ``omega`` (:func:`spec_bound` keeps only those inside the band).
+        computed only at the frequencies of ``omega`` inside it (as :func:`spec_bound`).
     name : str, optional
         Description (default :meth:`Spec.describe <mechrepro.qft.specs.Spec.describe>`).
 
@@ -575,7 +588,7 @@ def control_effort_bound(tpl: Templates, delta, *, omega=None, phase_step: float
     band : tuple of float, optional
         ``(lo, hi)`` [rad/s] where the specification applies (default: the range of ``omega``). It is recorded in
         :attr:`Bounds.spec` (where :func:`~mechrepro.qft.verification.verify` checks it); the bounds are
-        computed at every frequency of ``omega`` (:func:`spec_bound` keeps only those inside the band).
+        computed only at the frequencies of ``omega`` inside it (as :func:`spec_bound`).
     name : str, optional
         Description (default :meth:`Spec.describe <mechrepro.qft.specs.Spec.describe>`).
 
@@ -626,7 +639,7 @@ def noise_bound(tpl: Templates, delta, *, omega=None, phase_step: float = 1.0, b
     band : tuple of float, optional
         ``(lo, hi)`` [rad/s] where the specification applies (default: the range of ``omega``). It is recorded in
         :attr:`Bounds.spec` (where :func:`~mechrepro.qft.verification.verify` checks it); the bounds are
-        computed at every frequency of ``omega`` (:func:`spec_bound` keeps only those inside the band).
+        computed only at the frequencies of ``omega`` inside it (as :func:`spec_bound`).
     name : str, optional
         Description (default :meth:`Spec.describe <mechrepro.qft.specs.Spec.describe>`).
 
@@ -693,7 +706,8 @@ def tracking_bound(tpl: Templates, upper, lower, *, omega=None, phase_step: floa
         Phase grid step [deg] (must divide 360 deg into at least 4 steps).
     band : tuple of float, optional
         ``(lo, hi)`` [rad/s] where the specification applies (default: the range of ``omega``); recorded in
-        :attr:`Bounds.spec`, the bounds being computed at every frequency of ``omega``.
+        :attr:`Bounds.spec`, the bounds being computed only at the frequencies of ``omega`` inside it (as
+        :func:`spec_bound`; per-frequency ``upper``/``lower`` arrays are cut alike).
     name : str, optional
         Description (default ``"tracking"``).
     mag_range : tuple of float, optional
@@ -731,6 +745,7 @@ def tracking_bound(tpl: Templates, upper, lower, *, omega=None, phase_step: floa
     (-inf, -4.949)
     """
     tpl = _check_templates(tpl)
+    omega, upper, lower = _in_band(tpl, omega, band, upper, lower)
     ws, t = _frequencies(tpl, omega)
     sp = Spec("tracking", (upper, lower), band=band, omega=ws)
     allowed = sp.allowed_spread_db(ws)
@@ -881,8 +896,8 @@ def spec_bound(tpl: Templates, spec: Spec, *, omega=None, phase_step: float = 1.
     phase_step : float
         Phase grid step [deg].
     **kw : dict
-        ``mag_range``, ``mag_step``, ``tol_db`` for tracking (see :func:`tracking_bound`); ignored for the other
-        kinds (their bounds are exact).
+        ``mag_range``, ``mag_step``, ``tol_db`` for tracking (see :func:`tracking_bound`); accepted and not
+        needed for the other kinds (their bounds are exact); any other name is refused.
 
     Returns
     -------
@@ -908,6 +923,9 @@ def spec_bound(tpl: Templates, spec: Spec, *, omega=None, phase_step: float = 1.
     """
     if not isinstance(spec, Spec):
         raise ValueError(f"spec must be a qft.Spec, got {type(spec).__name__}")
+    unknown = sorted(set(kw) - {"mag_range", "mag_step", "tol_db"})
+    if unknown:
+        raise ValueError(f"unknown option(s) {', '.join(unknown)}: spec_bound takes mag_range, mag_step and tol_db")
     tpl = _check_templates(tpl)
     ws = tpl.omega if omega is None else check_omega(omega)
     ws = ws[spec.applies(ws)]
