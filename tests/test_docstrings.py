@@ -45,7 +45,6 @@ PENDING = {
     "mechrepro.hydraulics.linear",  # 15 gaps
     "mechrepro.hydraulics.nonlinear",  # 13 gaps
     "mechrepro.hydraulics.qft_problem",  # 12 gaps
-    "mechrepro.hydraulics.sizing",  # 4 gaps
     "mechrepro.hydraulics.stiffness",  # 20 gaps
     "mechrepro.hydraulics.system",  # 8 gaps
     "mechrepro.hydraulics.valve",  # 9 gaps

@@ -63,6 +63,12 @@ def required_stiffness(system: HydraulicSystem, k_p, *, tau_d: float):
         ``K_H`` [N/m]. A non-positive denominator means no finite stiffness is
         fast enough: ``inf`` (denominator 0) or a negative value is returned.
 
+    Raises
+    ------
+    ValueError
+        When ``system`` is not a :class:`HydraulicSystem`, ``k_p`` is negative or not finite, or ``tau_d`` is not
+        positive.
+
     Notes
     -----
     From Eq. (19) with ``G = K_p``: pole ``-(K_c0 + A_u K_p K_qU0) K_eq / A_u^2 = -1/tau_d``
@@ -74,12 +80,15 @@ def required_stiffness(system: HydraulicSystem, k_p, *, tau_d: float):
 
     Examples
     --------
-    >>> import pathlib, mechrepro
-    >>> from mechrepro.hydraulics import system_from_tables
-    >>> sys = system_from_tables(pathlib.Path(mechrepro.__file__).parents[2] / "data" / "01-hydraulic-force-control")
-    >>> k = required_stiffness(sys, 2.7e-4, tau_d=0.05)
-    >>> round(float(proportional_gain_for_stiffness(sys, k, tau_d=0.05)), 10)
-    0.00027
+    >>> from mechrepro.hydraulics import Cylinder, Fluid, Hose, HydraulicSystem, Valve
+    >>> rig = HydraulicSystem(valve=Valve(k_vp=2e-7, k_vinp=1e-9, omega_nv=1000.0, xi_v=0.7, p_s=8e6),
+    ...                       cylinder=Cylinder(a_u=1e-3, stroke=0.4, m=10.0, f_v=100.0), fluid=Fluid(beta_e=1e9),
+    ...                       k_s=1e7, line=Hose(d=0.01, length=1.0, expansion=1e-5, eps=1e-12, r_beta=4.0))
+    >>> k = required_stiffness(rig, 1e-4, tau_d=0.1)
+    >>> round(float(k))
+    3076923
+    >>> round(float(proportional_gain_for_stiffness(rig, k, tau_d=0.1)), 12)
+    0.0001
     """
     s = _system(system)
     k_p, tau = nonnegative("k_p", k_p), float(positive("tau_d", tau_d))
@@ -109,17 +118,23 @@ def proportional_gain_for_stiffness(system: HydraulicSystem, k_h, *, tau_d: floa
     float or numpy.ndarray
         ``K_p`` [V/N]; negative when the leakage alone already makes the loop faster than ``tau_d``.
 
+    Raises
+    ------
+    ValueError
+        When ``system`` is not a :class:`HydraulicSystem`, or ``k_h`` or ``tau_d`` is not positive.
+
     References
     ----------
     Eq. (21) of Ledezma Perez et al. (2018).
 
     Examples
     --------
-    >>> import pathlib, mechrepro
-    >>> from mechrepro.hydraulics import system_from_tables
-    >>> sys = system_from_tables(pathlib.Path(mechrepro.__file__).parents[2] / "data" / "01-hydraulic-force-control")
-    >>> round(proportional_gain_for_stiffness(sys, 2.24e6, tau_d=0.05) * 1e4, 3)
-    2.729
+    >>> from mechrepro.hydraulics import Cylinder, Fluid, Hose, HydraulicSystem, Valve
+    >>> rig = HydraulicSystem(valve=Valve(k_vp=2e-7, k_vinp=1e-9, omega_nv=1000.0, xi_v=0.7, p_s=8e6),
+    ...                       cylinder=Cylinder(a_u=1e-3, stroke=0.4, m=10.0, f_v=100.0), fluid=Fluid(beta_e=1e9),
+    ...                       k_s=1e7, line=Hose(d=0.01, length=1.0, expansion=1e-5, eps=1e-12, r_beta=4.0))
+    >>> round(proportional_gain_for_stiffness(rig, 3e6, tau_d=0.1) * 1e4, 4)
+    1.0208
     """
     s = _system(system)
     k_h, tau = positive("k_h", k_h), float(positive("tau_d", tau_d))
@@ -130,8 +145,10 @@ def proportional_gain_for_stiffness(system: HydraulicSystem, k_h, *, tau_d: floa
 
 
 def proportional_gain_readings(systems: dict, k_h: float, *, tau_d: float, k_h_rounding: float = 0.0) -> dict:
-    """Eq. (21) inverted (:func:`proportional_gain_for_stiffness`) for several readings of the system, with the
-    change the rounding of a printed stiffness causes.
+    """Eq. (21) inverted for several readings of the system, with the change the rounding of the stiffness causes.
+
+    Each reading is passed to :func:`proportional_gain_for_stiffness`; the bound is the change of ``K_p`` when
+    ``k_h`` moves by ``k_h_rounding`` either way (the rounding of a printed stiffness).
 
     Parameters
     ----------
@@ -140,14 +157,20 @@ def proportional_gain_readings(systems: dict, k_h: float, *, tau_d: float, k_h_r
     k_h : float
         The stiffness [N/m] (e.g. the printed one).
     tau_d : float
-        Desired time constant [s].
+        Desired time constant [s], > 0.
     k_h_rounding : float
-        Half a unit of the last printed digit of ``k_h`` [N/m], >= 0.
+        Half a unit of the last printed digit of ``k_h`` [N/m], >= 0 and below ``k_h``.
 
     Returns
     -------
     dict
         ``values``: reading -> ``K_p`` [V/N]; ``bounds``: reading -> ``|K_p(k_h + r) - K_p(k_h - r)| / 2`` [V/N].
+
+    Raises
+    ------
+    ValueError
+        When ``systems`` is empty or holds something other than a :class:`HydraulicSystem`, ``k_h`` or ``tau_d``
+        is not positive, or ``k_h_rounding`` is negative or not below ``k_h``.
 
     References
     ----------
@@ -155,12 +178,13 @@ def proportional_gain_readings(systems: dict, k_h: float, *, tau_d: float, k_h_r
 
     Examples
     --------
-    >>> import pathlib, mechrepro
-    >>> from mechrepro.hydraulics import system_from_tables
-    >>> sys = system_from_tables(pathlib.Path(mechrepro.__file__).parents[2] / "data" / "01-hydraulic-force-control")
-    >>> out = proportional_gain_readings({"design": sys}, 2.24e6, tau_d=0.05, k_h_rounding=5e3)
-    >>> round(out["values"]["design"] * 1e4, 3), out["bounds"]["design"] > 0
-    (2.729, True)
+    >>> from mechrepro.hydraulics import Cylinder, Fluid, Hose, HydraulicSystem, Valve
+    >>> rig = HydraulicSystem(valve=Valve(k_vp=2e-7, k_vinp=1e-9, omega_nv=1000.0, xi_v=0.7, p_s=8e6),
+    ...                       cylinder=Cylinder(a_u=1e-3, stroke=0.4, m=10.0, f_v=100.0), fluid=Fluid(beta_e=1e9),
+    ...                       k_s=1e7, line=Hose(d=0.01, length=1.0, expansion=1e-5, eps=1e-12, r_beta=4.0))
+    >>> out = proportional_gain_readings({"rig": rig}, 3e6, tau_d=0.1, k_h_rounding=5e4)
+    >>> round(out["values"]["rig"] * 1e4, 4), round(out["bounds"]["rig"] * 1e6, 3)
+    (1.0208, 1.389)
     """
     if not systems:
         raise ValueError("systems needs at least one reading -> HydraulicSystem")
@@ -188,9 +212,9 @@ def design_tradeoff(system: HydraulicSystem, k_p, *, tau_d: float) -> dict:
     system : HydraulicSystem
         A system whose line is a :class:`Hose` (its diameter, expansion, ``eps`` and ``r_beta``).
     k_p : array_like
-        Proportional gains [V/N].
+        Proportional gains [V/N], >= 0.
     tau_d : float
-        Desired time constant [s].
+        Desired time constant [s], > 0.
 
     Returns
     -------
@@ -199,18 +223,30 @@ def design_tradeoff(system: HydraulicSystem, k_p, *, tau_d: float) -> dict:
         solution), ``l_ho`` [m] (Eq. 28; NaN there too) and ``feasible`` (positive
         finite stiffness and non-negative hose length).
 
+    Raises
+    ------
+    ValueError
+        When ``system`` is not a :class:`HydraulicSystem`, its line is not a :class:`Hose`, ``k_p`` is negative or
+        ``tau_d`` is not positive.
+
     References
     ----------
     Eqs. (21), (28) and Sec. 3.2 of Ledezma Perez et al. (2018).
 
     Examples
     --------
-    >>> import pathlib, mechrepro
-    >>> from mechrepro.hydraulics import system_from_tables
-    >>> sys = system_from_tables(pathlib.Path(mechrepro.__file__).parents[2] / "data" / "01-hydraulic-force-control")
-    >>> out = design_tradeoff(sys, [2e-4, 3e-4], tau_d=0.05)
-    >>> bool(out["l_ho"][1] > out["l_ho"][0])
-    True
+    >>> from mechrepro.hydraulics import Cylinder, Fluid, Hose, HydraulicSystem, Valve
+    >>> rig = HydraulicSystem(valve=Valve(k_vp=2e-7, k_vinp=1e-9, omega_nv=1000.0, xi_v=0.7, p_s=8e6),
+    ...                       cylinder=Cylinder(a_u=1e-3, stroke=0.4, m=10.0, f_v=100.0), fluid=Fluid(beta_e=1e9),
+    ...                       k_s=1e7, line=Hose(d=0.01, length=1.0, expansion=1e-5, eps=1e-12, r_beta=4.0))
+
+    A larger gain asks for a softer system (Eq. 21), so a longer hose (Eq. 28):
+
+    >>> out = design_tradeoff(rig, [2e-4, 4e-4], tau_d=0.1)
+    >>> [round(float(k)) for k in out["k_h"]], [round(float(x), 3) for x in out["l_ho"]]
+    ([1379310, 655738], [2.282, 7.61])
+    >>> out["feasible"].tolist()
+    [True, True]
     """
     s, hose = _hose_system(system)
     k_p = np.atleast_1d(nonnegative("k_p", k_p))
@@ -236,13 +272,13 @@ def hose_sizing_study(system: HydraulicSystem, *, beta_0: float, eps: float, tar
     eps : float
         Hose ``dE/dp`` [m^3/(m Pa)] (not printed by the paper).
     target_k_h : float
-        A stiffness to compare with [N/m] (the printed one) and to size hoses for.
+        A stiffness to compare with [N/m] (the printed one) and to size hoses for, > 0.
     alt_expansion : float
-        A second printing of ``E`` [m^3/m]; its slope is scaled with it (``eps E_alt/E``).
+        A second printing of ``E`` [m^3/m], > 0; its slope is scaled with it (``eps E_alt/E``).
     k_h_grid : (float, float)
-        Stiffness range [N/m] for the monotonicity of Eq. (28) (20 log-spaced points).
+        Stiffness range [N/m] for the monotonicity of Eq. (28) (20 log-spaced points), > 0.
     expansion_factors : sequence of float
-        Factors on ``E`` (with ``eps`` scaled alike: expansion proportional to pressure).
+        Factors on ``E`` [-], > 0 (with ``eps`` scaled alike: expansion proportional to pressure).
 
     Returns
     -------
@@ -254,18 +290,27 @@ def hose_sizing_study(system: HydraulicSystem, *, beta_0: float, eps: float, tar
         stiffness over ``k_h_grid``; ``more_expansion_shorter`` (bool): a larger
         ``E`` needs a shorter hose for ``target_k_h``.
 
+    Raises
+    ------
+    ValueError
+        When ``system`` is not a :class:`HydraulicSystem`, its line is not a :class:`Hose`, or one of ``beta_0``,
+        ``eps``, ``target_k_h``, ``alt_expansion``, ``k_h_grid``, ``expansion_factors`` is not positive.
+
     References
     ----------
     Eqs. (24)-(28) and Secs. 3.2-3.3 of Ledezma Perez et al. (2018).
 
     Examples
     --------
-    >>> import pathlib, mechrepro
-    >>> from mechrepro.hydraulics import system_from_tables
-    >>> sys = system_from_tables(pathlib.Path(mechrepro.__file__).parents[2] / "data" / "01-hydraulic-force-control")
-    >>> out = hose_sizing_study(sys, beta_0=1.2e9, eps=1.56e-5 / 7e6, target_k_h=2.24e6, alt_expansion=1.56e-7)
-    >>> round(out["k_h"] / 1e6, 4), out["closer_to_target"], out["lower_kh_longer"]
-    (2.1578, True, True)
+    >>> from mechrepro.hydraulics import Cylinder, Fluid, Hose, HydraulicSystem, Valve
+    >>> rig = HydraulicSystem(valve=Valve(k_vp=2e-7, k_vinp=1e-9, omega_nv=1000.0, xi_v=0.7, p_s=8e6),
+    ...                       cylinder=Cylinder(a_u=1e-3, stroke=0.4, m=10.0, f_v=100.0), fluid=Fluid(beta_e=1e9),
+    ...                       k_s=1e7, line=Hose(d=0.01, length=1.0, expansion=1e-5, eps=1e-12, r_beta=4.0))
+    >>> out = hose_sizing_study(rig, beta_0=1e9, eps=1e-12, target_k_h=2e6, alt_expansion=2e-5)
+    >>> round(out["k_h"] / 1e6, 4), round(out["k_h_alt"] / 1e6, 4), out["closer_to_target"]
+    (1.8779, 1.1821, True)
+    >>> out["lower_kh_longer"], out["more_expansion_shorter"]
+    (True, True)
     """
     s, hose = _hose_system(system)
     cyl = s.cylinder
@@ -296,7 +341,7 @@ def hose_inputs_for_stiffness(system: HydraulicSystem, k_h: float) -> dict:
     system : HydraulicSystem
         The rig with its hose (length, diameter, expansion, slope ``eps``) and fluid.
     k_h : float
-        Target stiffness [N/m] (e.g. the printed one).
+        Target stiffness [N/m] (e.g. the printed one), > 0.
 
     Returns
     -------
@@ -306,17 +351,27 @@ def hose_inputs_for_stiffness(system: HydraulicSystem, k_h: float) -> dict:
         ``l_fixed_eps`` [m]: the length needed by a hose of twice the expansion at the same slope;
         ``beta_ho_ss`` [Pa]: the static hose modulus of Eq. (27).
 
+    Raises
+    ------
+    ValueError
+        When ``system`` is not a :class:`HydraulicSystem`, its line is not a :class:`Hose`, or ``k_h`` is not
+        positive.
+
     References
     ----------
     Eqs. (24)-(28) of Ledezma Perez et al. (2018).
 
     Examples
     --------
-    >>> import pathlib, mechrepro
-    >>> from mechrepro.hydraulics import system_from_tables
-    >>> sys = system_from_tables(pathlib.Path(mechrepro.__file__).parents[2] / "data" / "01-hydraulic-force-control")
-    >>> out = hose_inputs_for_stiffness(sys, sys.stiffness())
-    >>> round(out["beta0_for_cat"] / sys.fluid.beta_0, 6), round(out["eps_at_beta0"] / sys.line.eps, 6)
+    >>> from mechrepro.hydraulics import Cylinder, Fluid, Hose, HydraulicSystem, Valve
+    >>> rig = HydraulicSystem(valve=Valve(k_vp=2e-7, k_vinp=1e-9, omega_nv=1000.0, xi_v=0.7, p_s=8e6),
+    ...                       cylinder=Cylinder(a_u=1e-3, stroke=0.4, m=10.0, f_v=100.0), fluid=Fluid(beta_e=1e9),
+    ...                       k_s=1e7, line=Hose(d=0.01, length=1.0, expansion=1e-5, eps=1e-12, r_beta=4.0))
+
+    At the rig's own stiffness the inputs come back:
+
+    >>> out = hose_inputs_for_stiffness(rig, rig.stiffness())
+    >>> round(out["beta0_for_cat"] / rig.fluid.beta_0, 6), round(out["eps_at_beta0"] / rig.line.eps, 6)
     (1.0, 1.0)
     """
     system, hose = _hose_system(system)
