@@ -41,7 +41,6 @@ PENDING = {
     # paper 03 (Hilbert-Huang transform)
     "mechrepro.hht",  # 21 gaps
     # paper 01 (hydraulic force control)
-    "mechrepro.hydraulics.design",  # 6 gaps
     "mechrepro.hydraulics.linear",  # 15 gaps
     "mechrepro.hydraulics.nonlinear",  # 13 gaps
     "mechrepro.hydraulics.qft_problem",  # 12 gaps

@@ -46,18 +46,31 @@ __all__ = ["ForceControlDesigns", "force_control_designs", "loop_diagnosis"]
 
 @dataclass(frozen=True)
 class ForceControlDesigns:
-    """What :func:`force_control_designs` returns.
+    """What :func:`force_control_designs` returns: the Sec. 4 plant sets, bounds, our hose design and both checks.
 
-    Attributes
+    Parameters
     ----------
     templates : dict
-        ``"hoses"`` / ``"pipes"`` -> :class:`mechrepro.qft.Templates` on ``Omega_1``.
+        ``"hoses"`` / ``"pipes"`` -> :class:`mechrepro.qft.Templates` on ``Omega_1`` (Eq. 16 over Table 2).
     bounds : dict
-        The same keys -> the composite :class:`mechrepro.qft.Bounds` (stability, disturbance, tracking).
+        The same keys -> the composite :class:`mechrepro.qft.Bounds` (stability, disturbance, tracking;
+        Eqs. 31-33).
     solution : mechrepro.qft.Solution
-        Our hose design (``solution.design.G``, ``solution.prefilter.F``).
+        Our hose design (``solution.design.G`` [V/N], ``solution.prefilter.F`` [-]).
     checks : dict
         ``"hoses, our G and F"`` and ``"pipes, Eqs. (36)-(37)"`` -> :func:`mechrepro.qft.verify` results.
+
+    Examples
+    --------
+    The fields are filled by :func:`force_control_designs`; stand-ins show the lookups (made-up numbers):
+
+    >>> from types import SimpleNamespace as NS
+    >>> import numpy as np
+    >>> d = ForceControlDesigns(templates={"hoses": NS(cases={"f_v": np.array([100.0, 200.0])}, n_plants=2)},
+    ...                         bounds={}, solution=NS(design=NS(G="G"), prefilter=NS(F="F")),
+    ...                         checks={"hoses, our G and F": NS(violations={"tracking (dB)": np.array([0.5, -1.0])})})
+    >>> d.hose_controller, d.worst_case("hoses", "tracking")
+    ('G', {'violation': 0.5, 'plant': 0, 'f_v': 100.0})
     """
 
     templates: dict
@@ -76,12 +89,44 @@ class ForceControlDesigns:
         return self.solution.prefilter.F
 
     def summary(self, k_c0: float | None = None) -> dict:
-        """The numbers the notebook quotes: for each line (``ours`` = hoses, ``pipe``) and specification
-        (``sensitivity``, ``tracking``, ``step``) the worst violation (``<line>_<spec>``: dB, or fraction
-        of the step), the ``K_c`` of the pipes' worst disturbance-rejection plant (``pipe_bad_kc``; with
-        ``k_c0`` [m^3/(s Pa)], the null-point value, also ``kc_ratio``, their ratio), the plants per
-        template (``n_plants``), the worst excess of our design (``hose_worst``, dB) and whether it met
-        every specification (``hose_met``: "meets" or "does not meet")."""
+        """The numbers the notebook quotes about both designs: worst violations, the pipes' worst plant, our margin.
+
+        Parameters
+        ----------
+        k_c0 : float, optional
+            Null-point flow-pressure coefficient ``K_c0`` [m^3/(s Pa)], Eq. (12), > 0; with it the ratio
+            ``kc_ratio`` is added.
+
+        Returns
+        -------
+        dict
+            For each line (``ours`` = hoses, ``pipe``) and specification (``sensitivity``, ``tracking``,
+            ``step``) the worst violation ``<line>_<spec>`` (dB, or fraction of the step); ``pipe_bad_kc``: the
+            ``K_c`` [m^3/(s Pa)] of the pipes' worst disturbance-rejection plant (Eq. 32); ``kc_ratio`` [-]:
+            ``pipe_bad_kc / k_c0`` (only with ``k_c0``); ``n_plants``: plants per template; ``hose_worst``: the
+            worst excess of our design [dB]; ``hose_met``: "meets" or "does not meet" (every specification).
+
+        Raises
+        ------
+        ValueError
+            When ``k_c0`` is given and not positive, or a check lacks one of the specifications.
+
+        Examples
+        --------
+        Stand-ins for the fields (made-up numbers):
+
+        >>> from types import SimpleNamespace as NS
+        >>> import numpy as np
+        >>> check = NS(violations={"sensitivity (dB)": np.array([-2.0, 1.0]), "tracking (dB)": np.array([-0.5, -1.0]),
+        ...                        "step (fraction)": np.array([0.0, 0.25])})
+        >>> tp = NS(cases={"k_c": np.array([1e-12, 4e-12])}, n_plants=2)
+        >>> d = ForceControlDesigns(templates={"hoses": tp, "pipes": tp}, bounds={},
+        ...                         solution=NS(design=NS(violations=np.array([-0.5, -0.1]), success=True)),
+        ...                         checks={"hoses, our G and F": check, "pipes, Eqs. (36)-(37)": check})
+        >>> out = d.summary(k_c0=2e-12)
+        >>> out["pipe_sensitivity"], out["pipe_bad_kc"], out["kc_ratio"], out["hose_worst"], out["hose_met"]
+        (1.0, 4e-12, 2.0, -0.1, 'meets')
+        """
         out = {f"{k}_{s}": self.worst_case(line, s)["violation"] for s in ("sensitivity", "tracking", "step")
                for k, line in {"ours": "hoses", "pipe": "pipes"}.items()}
         design = self.solution.design
@@ -92,9 +137,24 @@ class ForceControlDesigns:
                                             / float(positive("k_c0", k_c0))})}
 
     def nichols_figure(self, specs: QFTSpecs, pipe_controller):
-        """Fig. 5 redrawn: both lines' bounds and nominal loops (:func:`~mechrepro.hydraulics.plots.nichols_figure`),
-        ours for the hoses and ``pipe_controller`` (Eq. 36) for the pipes, marked at the design frequencies, with
-        the ``|T| = delta_1``, 6 dB and -3 dB loci."""
+        """Fig. 5 redrawn: both lines' bounds and nominal loops on a Nichols chart.
+
+        Drawn by :func:`~mechrepro.hydraulics.plots.nichols_figure`: our controller for the hoses and
+        ``pipe_controller`` (Eq. 36) for the pipes, marked at the design frequencies, with the
+        ``|T| = delta_1`` (Eq. 31), 6 dB and -3 dB loci; loops drawn from 0.005 to 3000 rad/s.
+
+        Parameters
+        ----------
+        specs : QFTSpecs
+            The specifications (its design frequencies ``omega`` [rad/s] and ``delta1`` [-] are used).
+        pipe_controller : control.TransferFunction
+            The pipe controller ``G(s)`` [V/N], Eq. (36).
+
+        Returns
+        -------
+        matplotlib.figure.Figure
+            The chart (no example here: it needs the full design of :func:`force_control_designs`).
+        """
         from .plots import nichols_figure
 
         return nichols_figure(self.templates, self.bounds, {"hoses": ("hoses: our G", self.hose_controller),
@@ -103,8 +163,32 @@ class ForceControlDesigns:
                               mcircles=(20 * np.log10(specs.delta1), 6.0, -3.0))
 
     def worst_case(self, line: str, spec: str) -> dict:
-        """The worst plant of one specification for one line (``"hoses"`` or ``"pipes"``), with its parameters
-        (:func:`~mechrepro.hydraulics.qft_problem.worst_case`)."""
+        """The worst plant of one specification for one line, with its parameters.
+
+        Parameters
+        ----------
+        line : str
+            ``"hoses"`` or ``"pipes"`` (a key of ``templates``).
+        spec : str
+            The start of the specification's name (``"stability"``, ``"sensitivity"``, ``"tracking"``,
+            ``"step"``).
+
+        Returns
+        -------
+        dict
+            ``violation`` (worst over the plants: dB, or fraction of the step), ``plant`` (its index) and its
+            parameters from the template's cases, as :func:`~mechrepro.hydraulics.qft_problem.worst_case`
+            gives.
+
+        Raises
+        ------
+        ValueError
+            When ``line`` is not a key of ``templates`` or no specification starts with ``spec``.
+
+        Examples
+        --------
+        See :class:`ForceControlDesigns`.
+        """
         if line not in self.templates:
             raise ValueError(f"line must be one of {sorted(self.templates)}, got {line!r}")
         label = next(k for k in self.checks if k.startswith(line))
@@ -143,6 +227,13 @@ def force_control_designs(hoses: HydraulicSystem, pipes: HydraulicSystem, uncert
     Returns
     -------
     ForceControlDesigns
+        The templates, bounds, our hose solution and the checks of both designs.
+
+    Raises
+    ------
+    ValueError
+        When ``pipe_design`` is not a (controller, prefilter) pair, ``high_frequency_limit`` is not positive,
+        or ``pipes`` has no line volume (the stroke-end stiffness of Eq. 23 needs one).
 
     Examples
     --------
@@ -202,9 +293,9 @@ def loop_diagnosis(plant: LinearPlant, controller, prefilter=None, *, t_end: flo
     prefilter : control.LTI, optional
         ``F(s)`` [-] (default 1).
     t_end : float
-        End of the step responses [s].
+        End of the step responses [s], > 0.
     points : int
-        Samples of the step responses.
+        Samples of the step responses (>= 2).
 
     Returns
     -------
@@ -217,17 +308,29 @@ def loop_diagnosis(plant: LinearPlant, controller, prefilter=None, *, t_end: flo
         the linear step response of ``F T`` (1 % band); ``f_overshoot``, ``f_settling``:
         those of ``F`` alone; ``prefilter_damping`` [-] of a second-order ``F``.
 
+    Raises
+    ------
+    ValueError
+        When ``controller`` has no zero (the dipole argument needs a PI controller).
+
     References
     ----------
     Eqs. (16), (19), (36)-(37) and Sec. 5 of Ledezma Perez et al. (2018).
 
     Examples
     --------
-    >>> p = LinearPlant(k_qu=5.6e-5, k_c=6.4e-13, k_h=1.37e7, a_u=1.5833e-3, m=13.1, f_v=100.0, k_s=2e7,
-    ...                 omega_nv=1099.0, xi_v=0.9)
-    >>> d = loop_diagnosis(p, control.tf([5e-4, 2e-3], [1.0, 0.0]), control.tf([484.0], [1.0, 44.0, 484.0]))
-    >>> round(d["zero"], 6), abs(d["slow_pole"] - d["zero"]) < 0.2, abs(d["ft_settling"] - d["f_settling"]) < 0.02
-    (-4.0, True, True)
+    A made-up plant (``K_eq = 5e6`` N/m) with ``G = (0.001 s + 0.002)/s`` and a critically damped prefilter
+    ``F = 100/(s + 10)^2`` (which settles to 1 % in ``6.64/omega_n`` = 0.664 s): Eq. (19) gives
+    ``s^2 + (1.25 + 200) s + 400``, the slow pole sits next to the zero at -2 with a small residue, and
+    ``F T`` settles like ``F``:
+
+    >>> p = LinearPlant(k_qu=4e-5, k_c=2.5e-13, k_h=1e7, a_u=1e-3, m=10.0, f_v=100.0, k_s=1e7,
+    ...                 omega_nv=1000.0, xi_v=0.7)
+    >>> d = loop_diagnosis(p, control.tf([1e-3, 2e-3], [1.0, 0.0]), control.tf([100.0], [1.0, 20.0, 100.0]))
+    >>> round(d["eq19_b"], 6), round(d["eq19_c"], 6), d["zero"], round(d["slow_pole"], 2)
+    (201.25, 400.0, -2.0, -2.01)
+    >>> d["dipole_residue"] < 0.01, d["f_settling"], abs(d["ft_settling"] - d["f_settling"]) < 0.02
+    (True, 0.664, True)
     """
     p_u = open_loop_tf(plant)[0]
     F = control.tf([1.0], [1.0]) if prefilter is None else prefilter
