@@ -50,14 +50,23 @@ class HydraulicSystem:
     line : Hose, Pipe or None
         The line between the valve and each chamber (None: cylinder alone).
 
+    Raises
+    ------
+    ValueError
+        When ``valve``, ``cylinder`` or ``fluid`` is not of its class, ``line`` is not a :class:`Hose`, a
+        :class:`Pipe` or None, or ``k_s`` is not a positive number.
+
     Examples
     --------
-    >>> sys = HydraulicSystem(
-    ...     valve=Valve(k_vp=3e-7, k_vinp=2.405e-9, omega_nv=1099.0, xi_v=0.9, p_s=7e6),
-    ...     cylinder=Cylinder(a_u=1.5833e-3, stroke=0.5, m=13.1, f_v=100.0),
-    ...     fluid=Fluid(beta_e=1.2e9), k_s=2e7, line=Pipe(d=10.5e-3, length=0.5))
-    >>> round(sys.stiffness() / 1e7, 4)
-    1.3701
+    A made-up rig: the cylinder alone has ``4 beta_e A_u^2/(A_u L)`` = 1e7 N/m at mid-stroke (Eq. 24), and
+    each 1 m pipe of 10 mm adds ``pi/4 * 1e-4`` m^3 of oil per chamber, which softens it:
+
+    >>> from dataclasses import replace
+    >>> rig = HydraulicSystem(valve=Valve(k_vp=2e-7, k_vinp=1e-9, omega_nv=1000.0, xi_v=0.7, p_s=8e6),
+    ...                       cylinder=Cylinder(a_u=1e-3, stroke=0.4, m=10.0, f_v=100.0), fluid=Fluid(beta_e=1e9),
+    ...                       k_s=1e7, line=Pipe(d=0.01, length=1.0))
+    >>> round(replace(rig, line=None).stiffness()), round(rig.stiffness())
+    (10000000, 7180302)
     """
 
     valve: Valve
@@ -91,15 +100,55 @@ class HydraulicSystem:
         return self.cylinder.half_volume + self.v_line
 
     def null_coefficients(self) -> tuple[float, float]:
-        """``(K_qU0, K_c0)`` of the valve at the null point, Eqs. (11)-(12)."""
+        """``(K_qU0, K_c0)`` of the valve at the null point, Eqs. (11)-(12).
+
+        Returns
+        -------
+        (float, float)
+            ``K_qU0`` [m^3/(s V)] and ``K_c0`` [m^3/(s Pa)], as :func:`~mechrepro.hydraulics.null_point_coefficients`.
+
+        Examples
+        --------
+        ``K_qU0 = (K_vp/U_Cn) sqrt(dp/2)`` and ``K_c0 = 2 K_vinp/sqrt(8 dp)`` with ``dp = 8e6`` Pa:
+
+        >>> rig = HydraulicSystem(valve=Valve(k_vp=2e-7, k_vinp=1e-9, omega_nv=1000.0, xi_v=0.7, p_s=8e6),
+        ...                       cylinder=Cylinder(a_u=1e-3, stroke=0.4, m=10.0), fluid=Fluid(beta_e=1e9), k_s=1e7)
+        >>> rig.null_coefficients()
+        (4e-05, 2.5e-13)
+        """
         return null_point_coefficients(self.valve)
 
     def stiffness(self) -> float:
-        """Mid-stroke hydraulic stiffness ``4 beta_e A_u^2/(A_u L + 2 V_line)`` [N/m], Eq. (24) (Eq. 28 for a hose)."""
+        """Mid-stroke hydraulic stiffness ``4 beta_e A_u^2/(A_u L + 2 V_line)`` [N/m], Eq. (24) (Eq. 28 for a hose).
+
+        Returns
+        -------
+        float
+            ``K_Hmin`` [N/m], with :attr:`beta_e` (Eq. 25 for a hose) and the line volume per chamber.
+        """
         return float(stiffness_min(self.beta_e, self.cylinder, self.v_line))
 
     def stiffness_range(self) -> tuple[float, float]:
-        """``(K_Hmin, K_Hmax)`` [N/m]: mid-stroke (Eq. 24) and stroke end (Eq. 23; needs a line)."""
+        """``(K_Hmin, K_Hmax)`` [N/m]: mid-stroke (Eq. 24) and stroke end (Eq. 23; needs a line).
+
+        Returns
+        -------
+        (float, float)
+            ``K_Hmin`` (Eq. 24) and ``K_Hmax`` (Eq. 23) [N/m].
+
+        Raises
+        ------
+        ValueError
+            When the system has no line volume (``line`` is None or of zero length): Eq. (23) is infinite.
+
+        Examples
+        --------
+        >>> rig = HydraulicSystem(valve=Valve(k_vp=2e-7, k_vinp=1e-9, omega_nv=1000.0, xi_v=0.7, p_s=8e6),
+        ...                       cylinder=Cylinder(a_u=1e-3, stroke=0.4, m=10.0), fluid=Fluid(beta_e=1e9),
+        ...                       k_s=1e7, line=Pipe(d=0.01, length=1.0))
+        >>> tuple(round(k) for k in rig.stiffness_range())
+        (7180302, 14822086)
+        """
         if self.v_line <= 0:
             raise ValueError("the stroke-end stiffness of Eq. (23) needs a line volume (line is None or empty)")
         return self.stiffness(), float(stiffness_max(self.beta_e, self.cylinder, self.v_line))
@@ -107,7 +156,24 @@ class HydraulicSystem:
     def linear_plant(self, *, k_h: float | None = None) -> LinearPlant:
         """The linear model of Eq. (16) at the null point (``K_qU0``, ``K_c0``) with this system's stiffness.
 
-        ``k_h`` [N/m] replaces the stiffness of :meth:`stiffness`.
+        Parameters
+        ----------
+        k_h : float, optional
+            Hydraulic stiffness [N/m] that replaces the stiffness of :meth:`stiffness` (default: that one).
+
+        Returns
+        -------
+        LinearPlant
+            The inputs of Eq. (16): null-point coefficients (Eqs. 11-12, ``i = 0``), ``K_H``, the cylinder's
+            ``A_u``, ``M``, ``f_v``, the load's ``K_S`` and the valve's ``omega_nv``, ``xi_v``.
+
+        Examples
+        --------
+        >>> rig = HydraulicSystem(valve=Valve(k_vp=2e-7, k_vinp=1e-9, omega_nv=1000.0, xi_v=0.7, p_s=8e6),
+        ...                       cylinder=Cylinder(a_u=1e-3, stroke=0.4, m=10.0), fluid=Fluid(beta_e=1e9), k_s=1e7)
+        >>> p = rig.linear_plant(k_h=4e6)
+        >>> p.k_qu, p.k_c, p.k_h, p.k_s
+        (4e-05, 2.5e-13, 4000000.0, 10000000.0)
         """
         k_qu0, k_c0 = self.null_coefficients()
         c, v = self.cylinder, self.valve
@@ -197,6 +263,13 @@ def system_from_tables(source: str | os.PathLike | pd.DataFrame, *, line: str = 
     Returns
     -------
     HydraulicSystem
+        The rig, validated (every part checks its fields).
+
+    Raises
+    ------
+    ValueError
+        When ``line`` is not one of the three choices, the table lacks a row the rig needs, a value is not a
+        finite number (:func:`read_appendix`), or a part rejects its value (e.g. a non-positive area).
 
     Examples
     --------
