@@ -45,7 +45,6 @@ PENDING = {
     "mechrepro.hydraulics.nonlinear",  # 13 gaps
     "mechrepro.hydraulics.qft_problem",  # 12 gaps
     "mechrepro.hydraulics.stiffness",  # 20 gaps
-    "mechrepro.hydraulics.valve",  # 9 gaps
     # QFT toolbox (paper 01), apart from qft.examples
     "mechrepro.qft.bounds",  # 43 gaps
     "mechrepro.qft.controllers",  # 5 gaps

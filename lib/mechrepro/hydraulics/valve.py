@@ -63,11 +63,19 @@ class Valve:
     u_n : float
         Nominal control signal ``U_Cn`` [V], > 0 (default 10 V: the signal range is +-10 V).
 
+    Raises
+    ------
+    ValueError
+        When a coefficient is not a positive (``k_vinp``: non-negative) number, a pressure is not finite, or
+        ``p_s`` does not exceed ``p_t``.
+
     Examples
     --------
-    >>> v = Valve(k_vp=3e-7, k_vinp=2.405e-9, omega_nv=1099.0, xi_v=0.9, p_s=7e6)
+    A made-up valve:
+
+    >>> v = Valve(k_vp=2e-7, k_vinp=1e-9, omega_nv=1000.0, xi_v=0.7, p_s=8e6, p_t=1e5)
     >>> v.dp
-    7000000.0
+    7900000.0
     """
 
     k_vp: float
@@ -119,16 +127,26 @@ def valve_flows(valve: Valve, u_sp, p_a, p_b):
         ``q_vA`` [m^3/s], positive *into* chamber A, and ``q_vB`` [m^3/s],
         positive *out of* chamber B (the convention of Eqs. 6-7).
 
+    Raises
+    ------
+    ValueError
+        When ``valve`` is not a :class:`Valve` or an input is not finite.
+
     References
     ----------
     Eqs. (2)-(5) of Ledezma Perez et al. (2018).
 
     Examples
     --------
-    >>> v = Valve(k_vp=3e-7, k_vinp=0.0, omega_nv=1099.0, xi_v=0.9, p_s=7e6)
-    >>> q_a, q_b = valve_flows(v, 10.0, 3.5e6, 3.5e6)
-    >>> round(q_a * 1e4, 4), round(q_b * 1e4, 4)
-    (5.6125, 5.6125)
+    Fully open with no leakage, at half the supply in both lines, each orifice passes
+    ``K_vp sqrt(4e6 Pa)`` = 4e-4 m^3/s; at the null point the leakages cancel:
+
+    >>> v = Valve(k_vp=2e-7, k_vinp=0.0, omega_nv=1000.0, xi_v=0.7, p_s=8e6)
+    >>> q_a, q_b = valve_flows(v, 10.0, 4e6, 4e6)
+    >>> round(q_a * 1e4, 6), round(q_b * 1e4, 6)
+    (4.0, 4.0)
+    >>> valve_flows(Valve(k_vp=2e-7, k_vinp=1e-9, omega_nv=1000.0, xi_v=0.7, p_s=8e6), 0.0, 4e6, 4e6)
+    (0.0, 0.0)
     """
     v = _valve(valve)
     u, pa, pb = finite("u_sp", u_sp), finite("p_a", p_a), finite("p_b", p_b)
@@ -154,14 +172,21 @@ def valve_tf(valve: Valve) -> control.TransferFunction:
     control.TransferFunction
         Unit DC gain [V/V].
 
+    Raises
+    ------
+    ValueError
+        When ``valve`` is not a :class:`Valve`.
+
     References
     ----------
     Eq. (1) of Ledezma Perez et al. (2018).
 
     Examples
     --------
-    >>> float(valve_tf(Valve(k_vp=3e-7, k_vinp=0.0, omega_nv=1099.0, xi_v=0.9, p_s=7e6)).dcgain())
-    1.0
+    >>> import control
+    >>> g = valve_tf(Valve(k_vp=2e-7, k_vinp=1e-9, omega_nv=1000.0, xi_v=0.7, p_s=8e6))
+    >>> float(g.dcgain()), [round(float(z), 6) for z in control.damp(g, doprint=False)[1]]
+    (1.0, [0.7, 0.7])
     """
     v = _valve(valve)
     w = v.omega_nv
@@ -185,14 +210,22 @@ def valve_derivatives(valve: Valve, u_c, u_sp, du_sp):
     (float or ndarray, float or ndarray)
         ``dU_Csp/dt`` [V/s] and ``omega_nv^2 (U_C - U_Csp) - 2 xi_v omega_nv dU_Csp/dt`` [V/s^2].
 
+    Raises
+    ------
+    ValueError
+        When ``valve`` is not a :class:`Valve` or an input is not finite.
+
     References
     ----------
     Eq. (1) of Ledezma Perez et al. (2018).
 
     Examples
     --------
-    >>> valve_derivatives(Valve(k_vp=3e-7, k_vinp=0.0, omega_nv=1099.0, xi_v=0.9, p_s=7e6), 1.0, 1.0, 0.0)
-    (0.0, 0.0)
+    At rest on the command nothing moves; a 1 V step accelerates the spool by ``omega_nv^2`` V/s^2:
+
+    >>> v = Valve(k_vp=2e-7, k_vinp=1e-9, omega_nv=1000.0, xi_v=0.7, p_s=8e6)
+    >>> valve_derivatives(v, 1.0, 1.0, 0.0), valve_derivatives(v, 1.0, 0.0, 0.0)
+    ((0.0, 0.0), (0.0, 1000000.0))
     """
     v = _valve(valve)
     u_c, u, du = finite("u_c", u_c), finite("u_sp", u_sp), finite("du_sp", du_sp)
@@ -228,6 +261,11 @@ def flow_gain(valve: Valve, u_sp, p_l):
     float or numpy.ndarray
         ``K_qUi`` [m^3/(s V)].
 
+    Raises
+    ------
+    ValueError
+        When ``valve`` is not a :class:`Valve`, an input is not finite, or ``|p_l| >= p_s - p_t``.
+
     Notes
     -----
     ``sgn(0) = 0``: at ``U_Cspi = 0`` the value is ``(K_vp/U_Cn) sqrt((p_S -
@@ -242,8 +280,11 @@ def flow_gain(valve: Valve, u_sp, p_l):
 
     Examples
     --------
-    >>> round(flow_gain(Valve(k_vp=3e-7, k_vinp=0.0, omega_nv=1099.0, xi_v=0.9, p_s=7e6), 0.0, 0.0) * 1e5, 4)
-    5.6125
+    ``(2e-7/10) sqrt(8e6/2)`` at the null point; the gain falls as the load pressure rises:
+
+    >>> v = Valve(k_vp=2e-7, k_vinp=1e-9, omega_nv=1000.0, xi_v=0.7, p_s=8e6)
+    >>> round(flow_gain(v, 0.0, 0.0) * 1e5, 6), round(flow_gain(v, 1.0, 4e6) * 1e5, 6)
+    (4.0, 2.828427)
     """
     v, u, p_l = _operating_point(valve, u_sp, p_l)
     return scalar_or_array(v.k_vp / v.u_n * np.sqrt((v.dp - np.sign(u) * p_l) / 2.0))
@@ -270,6 +311,11 @@ def flow_pressure_coefficient(valve: Valve, u_sp, p_l):
     float or numpy.ndarray
         ``K_ci`` [m^3/(s Pa)].
 
+    Raises
+    ------
+    ValueError
+        When ``valve`` is not a :class:`Valve`, an input is not finite, or ``|p_l| >= p_s - p_t``.
+
     Notes
     -----
     At ``U_Cspi = 0`` the first term vanishes and the leakage bracket is
@@ -282,9 +328,11 @@ def flow_pressure_coefficient(valve: Valve, u_sp, p_l):
 
     Examples
     --------
-    >>> v = Valve(k_vp=3e-7, k_vinp=2.405e-9, omega_nv=1099.0, xi_v=0.9, p_s=7e6)
-    >>> round(flow_pressure_coefficient(v, 0.0, 0.0) * 1e13, 4)
-    6.4276
+    ``2 K_vinp / sqrt(8 dp)`` = ``2e-9 / 8000`` at the null point:
+
+    >>> v = Valve(k_vp=2e-7, k_vinp=1e-9, omega_nv=1000.0, xi_v=0.7, p_s=8e6)
+    >>> round(flow_pressure_coefficient(v, 0.0, 0.0) * 1e13, 6)
+    2.5
     """
     v, u, p_l = _operating_point(valve, u_sp, p_l)
     sgn = np.where(u >= 0, 1.0, -1.0)
@@ -308,15 +356,19 @@ def null_point_coefficients(valve: Valve) -> tuple[float, float]:
         ``K_qU0 = (K_vp/U_Cn) sqrt((p_S - p_T)/2)`` [m^3/(s V)] and
         ``K_c0 = 2 K_vinp / sqrt(8 (p_S - p_T))`` [m^3/(s Pa)].
 
+    Raises
+    ------
+    ValueError
+        When ``valve`` is not a :class:`Valve`.
+
     References
     ----------
     Eqs. (11)-(12) of Ledezma Perez et al. (2018), Sec. 2.3 (``i = 0``).
 
     Examples
     --------
-    >>> k_qu0, k_c0 = null_point_coefficients(Valve(k_vp=3e-7, k_vinp=2.405e-9, omega_nv=1099.0, xi_v=0.9, p_s=7e6))
-    >>> round(k_qu0 / k_c0 / 1e7, 4)
-    8.7318
+    >>> null_point_coefficients(Valve(k_vp=2e-7, k_vinp=1e-9, omega_nv=1000.0, xi_v=0.7, p_s=8e6))
+    (4e-05, 2.5e-13)
     """
     return float(flow_gain(valve, 0.0, 0.0)), float(flow_pressure_coefficient(valve, 0.0, 0.0))
 
@@ -343,15 +395,24 @@ def coefficient_ranges(valve: Valve, *, p_l_max: float | None = None, points: in
     dict
         ``k_qu_min``, ``k_qu_max`` [m^3/(s V)], ``k_c_min``, ``k_c_max`` [m^3/(s Pa)].
 
+    Raises
+    ------
+    ValueError
+        When ``valve`` is not a :class:`Valve`, ``p_l_max`` is not finite or ``|p_l_max| >= p_s - p_t``, or ``points`` is
+        below 2.
+
     References
     ----------
     Eqs. (11)-(12) and Table 2 of Ledezma Perez et al. (2018).
 
     Examples
     --------
-    >>> r = coefficient_ranges(Valve(k_vp=3e-7, k_vinp=2.405e-9, omega_nv=1099.0, xi_v=0.9, p_s=7e6))
-    >>> round(r["k_qu_min"] / r["k_qu_max"], 4)
-    0.5774
+    At maximum power (``p_L = 2 dp/3``) Eq. (11) keeps ``sqrt(1/3)`` of the no-load gain, and the smallest
+    ``K_c`` is the null point's leakage term:
+
+    >>> r = coefficient_ranges(Valve(k_vp=2e-7, k_vinp=1e-9, omega_nv=1000.0, xi_v=0.7, p_s=8e6))
+    >>> round(r["k_qu_min"] / r["k_qu_max"], 4), r["k_c_min"]
+    (0.5774, 2.5e-13)
     """
     v = _valve(valve)
     p_l_max = 2.0 * v.dp / 3.0 if p_l_max is None else float(finite("p_l_max", p_l_max))
@@ -380,13 +441,20 @@ def load_pressure_for_flow_gain(valve: Valve, k_qu):
     float or numpy.ndarray
         ``p_L`` [Pa].
 
+    Raises
+    ------
+    ValueError
+        When ``valve`` is not a :class:`Valve` or ``k_qu`` is not finite.
+
     References
     ----------
     Eq. (11) of Ledezma Perez et al. (2018).
 
     Examples
     --------
-    >>> v = Valve(k_vp=3e-7, k_vinp=0.0, omega_nv=1099.0, xi_v=0.9, p_s=7e6)
+    The inverse of :func:`flow_gain`:
+
+    >>> v = Valve(k_vp=2e-7, k_vinp=0.0, omega_nv=1000.0, xi_v=0.7, p_s=8e6)
     >>> round(load_pressure_for_flow_gain(v, flow_gain(v, 1.0, 2e6)) / 1e6, 9)
     2.0
     """
@@ -415,14 +483,22 @@ def steady_state_command(valve: Valve, p_l):
     float or numpy.ndarray
         ``U_Csp`` [V].
 
+    Raises
+    ------
+    ValueError
+        When ``valve`` is not a :class:`Valve`, an input is not finite, or ``|p_l| >= p_s - p_t``.
+
     References
     ----------
     Eqs. (2)-(5), (10)-(12) of Ledezma Perez et al. (2018).
 
     Examples
     --------
-    >>> steady_state_command(Valve(k_vp=3e-7, k_vinp=2.405e-9, omega_nv=1099.0, xi_v=0.9, p_s=7e6), 0.0)
-    0.0
+    At ``p_L = 0.6 dp`` the square root is ``sqrt(1.6/0.4)`` = 2, so ``U = U_Cn K_vinp/K_vp`` = 0.05 V:
+
+    >>> v = Valve(k_vp=2e-7, k_vinp=1e-9, omega_nv=1000.0, xi_v=0.7, p_s=8e6)
+    >>> steady_state_command(v, 0.0), round(steady_state_command(v, 4.8e6), 12), round(steady_state_command(v, -4.8e6), 12)
+    (0.0, 0.05, -0.05)
     """
     v, _, p_l = _operating_point(valve, 0.0, p_l)
     a = np.abs(p_l)
@@ -453,6 +529,12 @@ def holding_coefficients(valve: Valve, force, a_u) -> dict:
         ``p_l`` [Pa], ``u_sp`` [V] (the holding command), ``k_qu`` [m^3/(s V)] (Eq. 11)
         and ``k_c`` [m^3/(s Pa)] (Eq. 12) at that point.
 
+    Raises
+    ------
+    ValueError
+        When ``a_u`` is not positive, ``force`` is not finite or ``|force/a_u| >= p_s - p_t``, or ``valve``
+        is not a :class:`Valve`.
+
     References
     ----------
     Eqs. (2)-(5), (11), (12) and Table 2 of Ledezma Perez et al. (2018).
@@ -461,15 +543,16 @@ def holding_coefficients(valve: Valve, force, a_u) -> dict:
     --------
     At no force the point is the null point:
 
-    >>> v = Valve(k_vp=3e-7, k_vinp=2.405e-9, omega_nv=1099.0, xi_v=0.9, p_s=7e6)
-    >>> out = holding_coefficients(v, 0.0, 1.5833e-3)
+    >>> v = Valve(k_vp=2e-7, k_vinp=1e-9, omega_nv=1000.0, xi_v=0.7, p_s=8e6)
+    >>> out = holding_coefficients(v, 0.0, 1e-3)
     >>> out["u_sp"], round(out["k_c"] / null_point_coefficients(v)[1], 12)
     (0.0, 1.0)
 
-    Holding more force takes a larger opening and a larger ``K_c``:
+    Holding more force takes a larger opening and a larger ``K_c`` (4.8 kN on 1e-3 m^2 is ``p_L = 0.6 dp``):
 
-    >>> holding_coefficients(v, 9e3, 1.5833e-3)["k_c"] > holding_coefficients(v, 4e3, 1.5833e-3)["k_c"]
-    True
+    >>> out = holding_coefficients(v, 4.8e3, 1e-3)
+    >>> round(out["u_sp"], 12), out["k_c"] > holding_coefficients(v, 2e3, 1e-3)["k_c"]
+    (0.05, True)
     """
     a = float(finite("a_u", a_u))
     if not a > 0:
