@@ -84,6 +84,15 @@ def table2_box(published: Callable[[str], float]) -> dict[str, tuple[float, floa
         One entry per :data:`UNCERTAIN_PARAMETERS` (units of :class:`LinearPlant`), as
         :func:`qft_problem` takes it.
 
+    Raises
+    ------
+    ValueError
+        When ``published`` is not callable.
+
+    References
+    ----------
+    Table 2 of Ledezma Perez et al. (2018).
+
     Examples
     --------
     >>> box = table2_box(lambda cid: {"lo": 1.0, "nominal": 2.0, "hi": 3.0}[cid.rsplit(".", 1)[1]])
@@ -97,8 +106,7 @@ def table2_box(published: Callable[[str], float]) -> dict[str, tuple[float, floa
 
 
 def valve_inputs(valve: Valve, box: Mapping[str, tuple[float, float, float]]) -> list:
-    """The servovalve's uncertain inputs of a sweep: ``K_vp`` within its printed digit, ``omega_nv`` and ``xi_v``
-    over Table 2.
+    """The servovalve's uncertain inputs of a sweep: ``K_vp`` within its printed digit, ``omega_nv``, ``xi_v`` of Table 2.
 
     Table 3 prints ``K_vp`` to one significant figure (3e-7), so any value within half a unit of that digit
     prints the same; Table 2 gives the ranges of the valve's natural frequency and damping ratio (+-20 % of the
@@ -121,6 +129,10 @@ def valve_inputs(valve: Valve, box: Mapping[str, tuple[float, float, float]]) ->
     ------
     ValueError
         If ``box`` lacks ``omega_nv`` or ``xi_v``, or a central value lies outside its range.
+
+    References
+    ----------
+    Tables 2 and 3 of Ledezma Perez et al. (2018).
 
     Examples
     --------
@@ -219,6 +231,15 @@ def read_design_frequencies(source: str | os.PathLike | pd.DataFrame) -> dict[st
     dict
         ``set name -> sorted array of frequencies`` [rad/s].
 
+    Raises
+    ------
+    ValueError
+        When a column is missing or an ``omega`` is not a positive number.
+
+    References
+    ----------
+    The sets Omega_1, Omega_2, Omega_5 of Eqs. (31)-(33), Ledezma Perez et al. (2018).
+
     Examples
     --------
     >>> t = pd.DataFrame({"set": ["omega_2", "omega_2"], "omega": ["10", "0.01"]})
@@ -250,6 +271,21 @@ class QFTSpecs:
         Disturbance rejection bound ``|S| <= |delta_2(j omega)|`` (Eq. 32).
     upper, lower : control.TransferFunction
         Tracking models ``T_rU`` (Eq. 29) and ``T_rL`` (Eq. 30), the bounds of Eq. (33).
+
+    Raises
+    ------
+    ValueError
+        When a frequency or ``delta1`` is not positive, or ``delta2``, ``upper`` or ``lower`` is not a
+        python-control system.
+
+    Examples
+    --------
+    The frequencies are sorted (made-up specifications):
+
+    >>> s = control.tf("s")
+    >>> QFTSpecs(omega=[10.0, 1.0], omega_disturbance=[1.0], delta1=1.2, delta2=s / (s + 10),
+    ...          upper=1 / (s + 1), lower=1 / (s + 2)).omega.tolist()
+    [1.0, 10.0]
     """
 
     omega: np.ndarray
@@ -270,8 +306,28 @@ class QFTSpecs:
     def verify_options(self, *, dense: int | None = 300, t=None) -> dict:
         """Keyword arguments of ``mechrepro.qft.verify`` for these specifications.
 
-        ``dense`` points log-spaced over the span of ``omega`` (None: the design
-        frequencies themselves); ``t`` [s]: times of the step-envelope check (None: none).
+        Parameters
+        ----------
+        dense : int or None
+            Points log-spaced over the span of ``omega`` (None: the design frequencies themselves).
+        t : array_like, optional
+            Times of the step-envelope check [s] (None: no envelope check).
+
+        Returns
+        -------
+        dict
+            ``stability`` (``delta_1``), ``sensitivity`` (``delta_2``) with ``sensitivity_range`` [rad/s]
+            (Omega_2's span), ``upper``, ``lower`` with ``tracking_range`` [rad/s] (Omega_1's span), ``omega``
+            [rad/s] and, with ``t``, ``t`` [s].
+
+        Examples
+        --------
+        >>> s = control.tf("s")
+        >>> specs = QFTSpecs(omega=[1.0, 100.0], omega_disturbance=[1.0, 10.0], delta1=1.2, delta2=s / (s + 10),
+        ...                  upper=1 / (s + 1), lower=1 / (s + 2))
+        >>> opts = specs.verify_options(dense=3)
+        >>> opts["omega"].tolist(), opts["sensitivity_range"], "t" in opts
+        ([1.0, 10.0, 100.0], (1.0, 10.0), False)
         """
         w = self.omega if dense is None else np.geomspace(self.omega.min(), self.omega.max(), int(dense))
         out = dict(stability=self.delta1, sensitivity=self.delta2,
@@ -284,8 +340,9 @@ class QFTSpecs:
 
 
 def qft_specs(transfer_functions: Mapping, frequencies: Mapping, *, delta1: float) -> QFTSpecs:
-    """The specifications of Sec. 4 from the tables read by :func:`read_transfer_functions` and
-    :func:`read_design_frequencies`.
+    """The specifications of Sec. 4 (Eqs. 29-33) from the printed transfer functions and frequency sets.
+
+    The tables are those read by :func:`read_transfer_functions` and :func:`read_design_frequencies`.
 
     Parameters
     ----------
@@ -299,6 +356,16 @@ def qft_specs(transfer_functions: Mapping, frequencies: Mapping, *, delta1: floa
     Returns
     -------
     QFTSpecs
+        The specifications, frequencies sorted.
+
+    Raises
+    ------
+    ValueError
+        When a transfer function or frequency set is missing, or :class:`QFTSpecs` rejects a value.
+
+    References
+    ----------
+    Sec. 4, Eqs. (29)-(33) of Ledezma Perez et al. (2018).
 
     Examples
     --------
@@ -355,12 +422,13 @@ def uncertain_plant(s, *, base: LinearPlant, f_v, k_qu, k_c, k_h, omega_nv, xi_v
 class QFTProblem:
     """A QFT design problem: what ``qft.templates`` and the bound functions need.
 
-    Attributes
+    Parameters
     ----------
     plant : callable
-        ``plant(s, **case)`` returning Eq. (16) for one case (:func:`uncertain_plant`).
+        ``plant(s, **case)`` returning Eq. (16) ``F_e/U_C`` [N/V] for one case (:func:`uncertain_plant`).
     params : dict
-        Parameter name -> array of values, one entry per plant case (a full grid of the box).
+        Parameter name -> array of values, one entry per plant case (a full grid of the box; units of
+        :class:`LinearPlant`).
     nominal : dict
         The nominal case (Table 2's nominal column).
     specs : QFTSpecs
@@ -403,6 +471,14 @@ def qft_problem(system: HydraulicSystem, uncertainty: Mapping[str, tuple], specs
     Returns
     -------
     QFTProblem
+        The plant callable, the grid of cases, the nominal case and ``specs``.
+
+    Raises
+    ------
+    ValueError
+        When ``system`` is not a :class:`HydraulicSystem`, ``specs`` is not a :class:`QFTSpecs`, or a
+        parameter has no range or a range that is not ``0 < low <= high`` with a finite nominal inside it (only
+        ``k_qu``'s nominal may lie outside its range).
 
     References
     ----------
@@ -492,6 +568,11 @@ def worst_case(check, spec: str, cases: Mapping | None = None) -> dict:
     dict
         ``violation`` (worst over the plants), ``plant`` (its index) and, with ``cases``, its parameters.
 
+    Raises
+    ------
+    ValueError
+        When no specification of ``check`` starts with ``spec``.
+
     Examples
     --------
     >>> from types import SimpleNamespace
@@ -535,10 +616,27 @@ def design_meets_specs(system: HydraulicSystem, uncertainty: Mapping[str, tuple]
     Returns
     -------
     bool
+        True when every plant's closed loop is stable and meets the bounds at the design frequencies.
+
+    Raises
+    ------
+    ValueError
+        When ``stiffness`` is neither ``"line"`` nor ``"cylinder"``, ``"line"`` is asked of a system
+        without a line volume, or :func:`qft_problem` rejects the inputs.
 
     References
     ----------
     Sec. 4, Eqs. (31)-(33) of Ledezma Perez et al. (2018).
+
+    Examples
+    --------
+    Building and checking every template takes seconds; notebook 01 runs it. The choice of stiffness is
+    checked first:
+
+    >>> design_meets_specs(None, {}, None, controller=None, stiffness="spring")
+    Traceback (most recent call last):
+    ...
+    ValueError: stiffness must be 'line' or 'cylinder', got 'spring'
     """
     from .. import qft
 
@@ -591,6 +689,25 @@ def design_record(controller, prefilter=None, *, note: str = "") -> dict:
 
 def write_design_record(path, controller, prefilter=None, *, note: str = "") -> Path:
     """Write :func:`design_record` as JSON to ``path`` (creating its folder); returns the path.
+
+    Parameters
+    ----------
+    path : str or os.PathLike
+        The JSON file to write.
+    controller, prefilter : control.TransferFunction
+        SISO ``G(s)`` [V/N] and, optionally, ``F(s)`` [-].
+    note : str
+        What the design is.
+
+    Returns
+    -------
+    pathlib.Path
+        The file written.
+
+    Raises
+    ------
+    ValueError
+        When ``controller`` or ``prefilter`` is not a SISO ``control.TransferFunction`` (:func:`design_record`).
 
     Examples
     --------
@@ -658,6 +775,14 @@ def design_margins(system: HydraulicSystem, uncertainty: Mapping[str, tuple], sp
         every closed loop); ``meets`` (bool: stable and ``worst <= tolerance``);
         ``k_c_worst_sensitivity`` [m^3/(s Pa)], the ``K_c`` of the worst plant of
         disturbance rejection.
+
+    Raises
+    ------
+    ValueError
+        When ``tolerance`` is negative, ``stiffness`` is neither ``"line"`` nor ``"cylinder"`` (or
+        ``"line"`` is asked of a system without a line volume), ``k_s`` or ``k_c_max`` is not positive,
+        ``k_c_max`` is below the box's lower end, a controller or prefilter is not a SISO system, or
+        :func:`qft_problem` rejects the box.
 
     References
     ----------
@@ -776,6 +901,12 @@ def tracking_limits(transfer_functions: Mapping, *, overshoot_max: float, readin
         values`` (for :func:`mechrepro.sweep.within_threshold_of`); ``zeta_upper`` [-], the damping
         of the upper limit's second-order part (NaN if it is not of second order), and
         ``zeta_for_overshoot`` [-], the damping whose overshoot is ``overshoot_max``.
+
+    Raises
+    ------
+    ValueError
+        When a transfer function is missing, ``readings`` does not name two measures, or
+        ``overshoot_max`` is negative.
 
     References
     ----------
