@@ -60,7 +60,7 @@ _SIGNALS = ("F_e", "F_H", "p_A", "p_B", "U_C", "U_sp", "x_p", "v_p", "x_L", "F_r
 class SimulationResult:
     """Time histories of :func:`simulate` (SI units; voltages in V).
 
-    Attributes
+    Parameters
     ----------
     t : numpy.ndarray
         Output times [s].
@@ -82,6 +82,16 @@ class SimulationResult:
         Whether the solver reached ``t_end``.
     message : str
         The solver's message.
+
+    Examples
+    --------
+    Built by :func:`simulate`; by hand (made-up samples):
+
+    >>> z = np.zeros(2)
+    >>> r = SimulationResult(t=np.array([0.0, 0.1]), F_e=np.array([0.0, 5.0]), F_H=z, p_A=z, p_B=z, U_C=z, U_sp=z,
+    ...                      x_p=z, v_p=z, x_L=z, F_ref=z, states=np.zeros((6, 2)))
+    >>> r.summary().loc["F_e"].tolist()
+    [0.0, 5.0, 5.0]
     """
 
     t: np.ndarray
@@ -101,11 +111,24 @@ class SimulationResult:
     message: str = ""
 
     def to_frame(self) -> pd.DataFrame:
-        """The signals as a DataFrame indexed by time ``t`` [s], one column per signal."""
+        """The signals as a DataFrame indexed by time ``t`` [s], one column per signal.
+
+        Returns
+        -------
+        pandas.DataFrame
+            Columns ``F_e, F_H`` [N], ``p_A, p_B`` [Pa], ``U_C, U_sp`` [V], ``x_p`` [m], ``v_p`` [m/s], ``x_L`` [m],
+            ``F_ref`` [N]; index ``t`` [s].
+        """
         return pd.DataFrame({name: getattr(self, name) for name in _SIGNALS}, index=pd.Index(self.t, name="t"))
 
     def summary(self) -> pd.DataFrame:
-        """Minimum, maximum and final value of each signal."""
+        """Minimum, maximum and final value of each signal.
+
+        Returns
+        -------
+        pandas.DataFrame
+            One row per signal of :meth:`to_frame` (its units), columns ``min``, ``max``, ``final``.
+        """
         frame = self.to_frame()
         return pd.DataFrame({"min": frame.min(), "max": frame.max(), "final": frame.iloc[-1]})
 
@@ -213,19 +236,33 @@ def simulate(system: HydraulicSystem, t_end: float, *, t_start: float = 0.0, ref
         Output times [s]; default ``t_start, t_start + dt, ...``.
     dt : float
         Output sample time [s] when ``t_eval`` is not given.
-    method, max_step, rtol, atol
-        Passed to ``scipy.integrate.solve_ivp`` (stiff methods: 'LSODA', 'BDF',
-        'Radau'); ``max_step`` [s]. ``atol`` defaults to per-state scales
+    method : str
+        Integrator of ``scipy.integrate.solve_ivp`` (stiff methods: 'LSODA', 'BDF', 'Radau').
+    max_step : float
+        Largest solver step [s], > 0.
+    rtol : float
+        Relative tolerance of the solver [-], > 0.
+    atol : float or array_like, optional
+        Absolute tolerance of the solver, per state in the state's unit; default per-state scales
         (1e-7 V, 1e-2 Pa, 1e-11 m, ...).
     p_min, p_band : float
-        Vapour-pressure floor and the width of its smooth band [Pa].
+        Vapour-pressure floor (>= 0, below ``p_S``) and the width of its smooth band (> 0) [Pa].
     u_max : float, optional
-        Saturation of the controller output [V] (default: the valve's ``u_n``).
+        Saturation of the controller output [V], > 0 (default: the valve's ``u_n``).
 
     Returns
     -------
     SimulationResult
         Time histories; ``F_H = A_u (p_A - p_B)``, ``x_p`` from mid-stroke.
+
+    Raises
+    ------
+    ValueError
+        When ``system`` is not a :class:`HydraulicSystem`; ``t_end`` is not after ``t_start``; ``dt``,
+        ``max_step``, ``rtol``, ``p_band`` or ``u_max`` is not positive; ``p_min`` is negative or not below
+        ``p_S``; a constant input or ``t_eval`` is not finite; ``controller`` or ``prefilter`` is not a
+        continuous-time SISO python-control system; or ``force0`` cannot be held (``|force0/A_u| >= p_S - p_T``,
+        or its holding command exceeds ``u_max``).
 
     Notes
     -----
@@ -245,6 +282,13 @@ def simulate(system: HydraulicSystem, t_end: float, *, t_start: float = 0.0, ref
     >>> res = simulate(sys, 0.05)
     >>> float(np.max(np.abs(res.F_e)))
     0.0
+
+    The initial state is the equilibrium that holds ``force0`` (made-up 2 kN), so an open loop at the holding
+    command stays there:
+
+    >>> res = simulate(sys, 0.05, force0=2e3, u_command=steady_state_command(sys.valve, 2e3 / sys.cylinder.a_u))
+    >>> round(float(res.F_e[-1]), 3)
+    2000.0
     """
     if not isinstance(system, HydraulicSystem):
         raise ValueError(f"system must be a hydraulics.HydraulicSystem, got {type(system).__name__}")
@@ -357,6 +401,12 @@ class ForceStepScenario:
     t_start, t_end : float
         Simulated interval [s], ``t_start < step_time < disturbance_time < t_end``.
 
+    Raises
+    ------
+    ValueError
+        When a field is not finite (``disturbance_time`` may be infinite), ``disturbance_tau`` is not positive,
+        ``step_time`` is not inside ``(t_start, t_end)``, or ``disturbance_time`` does not follow ``step_time``.
+
     Examples
     --------
     >>> sc = ForceStepScenario(step_force=4e3, step_time=2.0, disturbance=5e-3, disturbance_time=3.0,
@@ -395,6 +445,16 @@ class ForceStepScenario:
             As in the class.
         t_end : float, optional
             End [s] (default: 1.5 s after the disturbance starts).
+
+        Returns
+        -------
+        ForceStepScenario
+            The scenario, validated.
+
+        Raises
+        ------
+        ValueError
+            When ``appendix`` lacks a numeric ``step_time`` or ``disturbance_time``, or the scenario is invalid.
 
         Examples
         --------
@@ -439,12 +499,18 @@ def run_scenario(system: HydraulicSystem, scenario: ForceStepScenario, *, contro
         ``G(s)`` [V/N] and ``F(s)`` [-].
     dt : float
         Output sample time [s].
-    **options
+    **options : dict
         Further keyword options of :func:`simulate` (solver settings, ``u_max``...).
 
     Returns
     -------
     SimulationResult
+        The closed-loop time histories over ``scenario``'s interval.
+
+    Raises
+    ------
+    ValueError
+        When ``scenario`` is not a :class:`ForceStepScenario`, or :func:`simulate` rejects an input.
 
     References
     ----------
@@ -534,7 +600,7 @@ def run_scenarios(cases: dict, scenario: ForceStepScenario, *, dt: float = 5e-4,
         The scenario.
     dt : float
         Output sample time [s].
-    **options
+    **options : dict
         Further keyword options of :func:`simulate`.
 
     Returns
@@ -618,6 +684,12 @@ def step_response_study(system: HydraulicSystem, scenario: ForceStepScenario, *,
         ``overshoot`` [%], ``settling_time`` [s] (1 % band) and ``misses_specs``
         (bool: the overshoot exceeds ``overshoot_max`` or the settling time lies
         outside ``settling_range``).
+
+    Raises
+    ------
+    ValueError
+        When ``x_p0`` is not finite or not inside the stroke, ``delay`` is negative, ``window`` is not positive,
+        or :func:`simulate` rejects an input.
 
     References
     ----------
