@@ -42,7 +42,6 @@ PENDING = {
     "mechrepro.hht",  # 21 gaps
     # paper 01 (hydraulic force control)
     "mechrepro.hydraulics.linear",  # 15 gaps
-    "mechrepro.hydraulics.stiffness",  # 20 gaps
     # QFT toolbox (paper 01), apart from qft.examples
     "mechrepro.qft.bounds",  # 43 gaps
     "mechrepro.qft.controllers",  # 5 gaps

@@ -85,6 +85,11 @@ class Cylinder:
     v_c : float
         Velocity scale of the smoothed Coulomb friction [m/s], > 0.
 
+    Raises
+    ------
+    ValueError
+        When a field is not a number or breaks its bound (``a_u``, ``stroke``, ``m``, ``v_c`` > 0; ``f_v``, ``f_c`` >= 0).
+
     Examples
     --------
     >>> Cylinder(a_u=1.5833e-3, stroke=0.5, m=13.1, f_v=100.0).m
@@ -120,6 +125,11 @@ class Fluid:
         Bulk modulus of the fluid itself, ``beta_0`` of Eq. (25), combined with a
         hose's modulus [Pa] (not printed by the paper; default ``beta_e``).
 
+    Raises
+    ------
+    ValueError
+        When a modulus is not a positive number.
+
     Examples
     --------
     >>> Fluid(beta_e=1.2e9).beta_0
@@ -146,6 +156,11 @@ class Pipe:
     length : float
         Length ``L_p`` [m], >= 0.
 
+    Raises
+    ------
+    ValueError
+        When ``d`` is not positive or ``length`` is negative (or either is not a number).
+
     Examples
     --------
     >>> round(Pipe(d=10.5e-3, length=0.5).volume * 1e5, 4)
@@ -164,7 +179,18 @@ class Pipe:
         return float(line_volume(self.d, self.length))
 
     def bulk_modulus(self, fluid: Fluid) -> float:
-        """Effective bulk modulus of the chamber oil with this line [Pa]: the fluid's ``beta_e`` (the pipe is rigid)."""
+        """Effective bulk modulus of the chamber oil with this line [Pa]: the fluid's ``beta_e`` (the pipe is rigid).
+
+        Parameters
+        ----------
+        fluid : Fluid
+            The oil.
+
+        Returns
+        -------
+        float
+            ``fluid.beta_e`` [Pa].
+        """
         return fluid.beta_e
 
 
@@ -187,6 +213,12 @@ class Hose:
     r_beta : float
         Ratio of dynamic to static hose bulk modulus ``beta_ho/beta_hoSS`` [-], > 0
         (``r_2`` of Eqs. 25, 28; 4 to 5 for nylon braid hoses).
+
+    Raises
+    ------
+    ValueError
+        When ``d``, ``eps`` or ``r_beta`` is not positive, or ``length`` or ``expansion`` is negative
+        (or a field is not a number).
 
     Examples
     --------
@@ -215,7 +247,28 @@ class Hose:
         return float(hose_static_bulk_modulus(self.d, self.expansion, self.eps))
 
     def bulk_modulus(self, fluid: Fluid) -> float:
-        """Effective bulk modulus of fluid and hose, Eq. (25) with ``beta_ho = r_beta beta_hoSS`` [Pa]."""
+        """Effective bulk modulus of fluid and hose, Eq. (25) with ``beta_ho = r_beta beta_hoSS`` [Pa].
+
+        Parameters
+        ----------
+        fluid : Fluid
+            The oil (its ``beta_0`` [Pa] is used).
+
+        Returns
+        -------
+        float
+            ``beta_e = r_beta beta_0 beta_hoSS / (beta_0 + r_beta beta_hoSS)`` [Pa] (``beta_hoSS`` of Eq. 27).
+
+        Examples
+        --------
+        Oil and hardened hose of equal moduli halve the modulus (made-up hose: ``beta_hoSS`` = 5e8 Pa,
+        ``r_beta`` = 2):
+
+        >>> import math
+        >>> h = Hose(d=0.01, length=1.0, expansion=0.0, eps=math.pi * 1e-4 / 4 / 5e8, r_beta=2.0)
+        >>> round(h.bulk_modulus(Fluid(beta_e=1e9)) / 1e9, 9)
+        0.5
+        """
         return float(effective_bulk_modulus_static(fluid.beta_0, self.static_bulk_modulus, self.r_beta))
 
 
@@ -239,6 +292,11 @@ def line_volume(d, length):
     -------
     float or numpy.ndarray
         Volume [m^3].
+
+    Raises
+    ------
+    ValueError
+        When ``d`` is not positive or ``length`` is negative.
 
     References
     ----------
@@ -270,14 +328,19 @@ def hydraulic_stiffness(beta_e, a_u, v):
     float or numpy.ndarray
         ``K_H`` [N/m].
 
+    Raises
+    ------
+    ValueError
+        When an input is not positive.
+
     References
     ----------
     Eq. (13) of Ledezma Perez et al. (2018).
 
     Examples
     --------
-    >>> round(hydraulic_stiffness(1.2e9, 1.5833e-3, 1.5833e-3 * 0.25) / 1e7, 4)
-    1.52
+    >>> float(hydraulic_stiffness(1e9, 1e-3, 2e-4))
+    10000000.0
     """
     beta_e, a_u, v = positive("beta_e", beta_e), positive("a_u", a_u), positive("v", v)
     return scalar_or_array(2.0 * beta_e * a_u**2 / v)
@@ -303,6 +366,13 @@ def two_chamber_stiffness(x_p, beta_e, cylinder: Cylinder, v_line, *, a_b=None, 
     -------
     float or numpy.ndarray
         Stiffness [N/m]; ``V_A = V_line,A + A_A x_p``, ``V_B = V_line,B + A_B (L - x_p)``.
+
+    Raises
+    ------
+    ValueError
+        When ``cylinder`` is not a :class:`Cylinder`, ``x_p`` is not finite or outside ``[0, stroke]``,
+        ``beta_e`` or ``a_b`` is not positive, a line volume is negative, or a chamber volume would vanish at
+        a stroke end.
 
     References
     ----------
@@ -350,6 +420,11 @@ def stiffness_max(beta_e, cylinder: Cylinder, v_line):
     float or numpy.ndarray
         ``K_Hmax`` [N/m], equal to :func:`two_chamber_stiffness` at ``x_p = 0`` (or ``L``).
 
+    Raises
+    ------
+    ValueError
+        When ``cylinder`` is not a :class:`Cylinder`, or ``beta_e`` or ``v_line`` is not positive.
+
     References
     ----------
     Eq. (23) of Ledezma Perez et al. (2018).
@@ -386,14 +461,22 @@ def stiffness_min(beta_e, cylinder: Cylinder, v_line):
     float or numpy.ndarray
         ``K_Hmin`` [N/m].
 
+    Raises
+    ------
+    ValueError
+        When ``cylinder`` is not a :class:`Cylinder`, ``beta_e`` is not positive or ``v_line`` is negative.
+
     References
     ----------
     Eq. (24) of Ledezma Perez et al. (2018).
 
     Examples
     --------
-    >>> round(stiffness_min(1.2e9, Cylinder(a_u=1.5833e-3, stroke=0.5, m=13.1), 0.0) / 1e7, 4)
-    1.52
+    The cylinder alone: ``4 beta_e A_u^2/(A_u L)`` = ``2 beta_e A_u^2/V`` of Eq. (13) with ``V = A_u L/2``:
+
+    >>> cyl = Cylinder(a_u=1e-3, stroke=0.4, m=10.0)
+    >>> float(stiffness_min(1e9, cyl, 0.0)), float(hydraulic_stiffness(1e9, 1e-3, cyl.half_volume))
+    (10000000.0, 10000000.0)
     """
     cyl = _cylinder(cylinder)
     beta_e, v = positive("beta_e", beta_e), nonnegative("v_line", v_line)
@@ -418,6 +501,11 @@ def bulk_modulus_for_stiffness(k_h, cylinder: Cylinder, v_line):
     -------
     float or numpy.ndarray
         ``beta_e`` [Pa].
+
+    Raises
+    ------
+    ValueError
+        When ``cylinder`` is not a :class:`Cylinder`, ``k_h`` is not positive or ``v_line`` is negative.
 
     References
     ----------
@@ -449,14 +537,22 @@ def hose_diameter(q_max, v_oil):
     float or numpy.ndarray
         ``D_ho`` [m].
 
+    Raises
+    ------
+    ValueError
+        When ``q_max`` or ``v_oil`` is not positive.
+
     References
     ----------
     Eq. (22) of Ledezma Perez et al. (2018).
 
     Examples
     --------
-    >>> round(hose_diameter(1.6e-4, 2.0) * 1e3, 3)
-    10.093
+    A flow of ``pi/4 * 1e-4`` m^3/s at 1 m/s needs a bore of 10 mm:
+
+    >>> import math
+    >>> round(float(hose_diameter(math.pi / 4 * 1e-4, 1.0)) * 1e3, 9)
+    10.0
     """
     q, v = positive("q_max", q_max), positive("v_oil", v_oil)
     return scalar_or_array(np.sqrt(4.0 * q / (math.pi * v)))
@@ -479,6 +575,11 @@ def hose_static_bulk_modulus(d_ho, expansion, eps):
     -------
     float or numpy.ndarray
         ``beta_hoSS`` [Pa].
+
+    Raises
+    ------
+    ValueError
+        When ``d_ho`` or ``eps`` is not positive, or ``expansion`` is negative.
 
     Notes
     -----
@@ -513,6 +614,11 @@ def effective_bulk_modulus(beta_0, beta_ho):
     float or numpy.ndarray
         ``beta_e`` [Pa].
 
+    Raises
+    ------
+    ValueError
+        When a modulus is not positive.
+
     References
     ----------
     Eq. (25) (first form) of Ledezma Perez et al. (2018).
@@ -543,6 +649,11 @@ def effective_bulk_modulus_static(beta_0, beta_ho_ss, r_beta):
     -------
     float or numpy.ndarray
         ``beta_e`` [Pa].
+
+    Raises
+    ------
+    ValueError
+        When an input is not positive.
 
     References
     ----------
@@ -585,6 +696,11 @@ def hose_length_for_stiffness(k_h, hose: Hose, cylinder: Cylinder, fluid: Fluid)
     -------
     float or numpy.ndarray
         ``L_ho`` [m]; negative when the cylinder alone is already softer than ``k_h``.
+
+    Raises
+    ------
+    ValueError
+        When ``hose``, ``cylinder`` or ``fluid`` is not of its class, or ``k_h`` is not positive.
 
     Notes
     -----
@@ -633,6 +749,11 @@ def stiffness_for_hose_length(hose: Hose, cylinder: Cylinder, fluid: Fluid, *, l
     float or numpy.ndarray
         ``K_H`` [N/m].
 
+    Raises
+    ------
+    ValueError
+        When ``hose``, ``cylinder`` or ``fluid`` is not of its class, or ``length`` is negative.
+
     References
     ----------
     Eqs. (24), (25), (27) of Ledezma Perez et al. (2018) (the direct form of Eq. 28).
@@ -677,7 +798,9 @@ def hose_eps_for_stiffness(k_h, hose: Hose, cylinder: Cylinder, fluid: Fluid, *,
     Raises
     ------
     ValueError
-        When the needed ``beta_e`` is not below ``beta_0`` (no hose compliance can give it).
+        When the needed ``beta_e`` is not below ``beta_0`` (no hose compliance can give it), ``hose``,
+        ``cylinder`` or ``fluid`` is not of its class, ``k_h`` or ``beta_0`` is not positive, or the hose has
+        no length.
 
     References
     ----------
@@ -726,7 +849,7 @@ def fluid_modulus_for_stiffness(k_h, hose: Hose, cylinder: Cylinder):
     ------
     ValueError
         When the needed ``beta_e`` is not below the hose's own ``r_beta beta_hoSS``
-        (no fluid can give it).
+        (no fluid can give it), ``hose`` or ``cylinder`` is not of its class, or ``k_h`` is not positive.
 
     References
     ----------
@@ -767,7 +890,7 @@ def next_hose_size(sizes, d):
     Raises
     ------
     ValueError
-        For a missing column, or no size large enough.
+        For a missing column, a ``d`` that is not positive, or no size large enough.
 
     Examples
     --------
