@@ -41,7 +41,6 @@ PENDING = {
     # paper 03 (Hilbert-Huang transform)
     "mechrepro.hht",  # 21 gaps
     # paper 01 (hydraulic force control)
-    "mechrepro.hydraulics.linear",  # 15 gaps
     # QFT toolbox (paper 01), apart from qft.examples
     "mechrepro.qft.bounds",  # 43 gaps
     "mechrepro.qft.controllers",  # 5 gaps

@@ -89,12 +89,20 @@ class LinearPlant:
     xi_v : float
         Valve damping ratio [-], > 0.
 
+    Raises
+    ------
+    ValueError
+        When a field is not a number or breaks its bound (``k_c``, ``f_v`` >= 0; the others > 0).
+
     Examples
     --------
-    >>> p = LinearPlant(k_qu=5.6e-5, k_c=6.4e-13, k_h=2.24e6, a_u=1.5833e-3, m=13.1, f_v=100.0, k_s=2e7,
-    ...                 omega_nv=1099.0, xi_v=0.9)
-    >>> round(p.k_eq / 1e6, 4)
-    2.0144
+    A made-up plant: equal oil and load springs in series give half of either, and the hydraulic pole of
+    Eq. (18) is ``-K_c K_eq/A_u^2``:
+
+    >>> p = LinearPlant(k_qu=4e-5, k_c=2.5e-13, k_h=1e7, a_u=1e-3, m=10.0, f_v=100.0, k_s=1e7, omega_nv=1000.0,
+    ...                 xi_v=0.6)
+    >>> p.k_eq, round(p.hydraulic_pole, 12)
+    (5000000.0, -1.25)
     """
 
     k_qu: float
@@ -130,7 +138,21 @@ def _plant(plant) -> LinearPlant:
 
 @dataclass(frozen=True)
 class OpenLoopCoefficients:
-    """Coefficients of Eq. (16): ``a`` = (a0..a5), ``b`` = (b0..b4), ``c0`` (ascending powers of s)."""
+    """Coefficients of Eq. (16): ``a`` = (a0..a5), ``b`` = (b0..b4), ``c0`` (ascending powers of s).
+
+    Parameters
+    ----------
+    a : tuple of float or numpy.ndarray
+        ``a0..a5``, the denominator ``D(s)`` of Eq. (16) (SI units; ``a5 = A_u^2 M`` [m^4 kg]).
+    b : tuple of float or numpy.ndarray
+        ``b0..b4``, the disturbance numerator ``N_2(s)/(K_S s)`` of Eq. (17).
+    c0 : float or numpy.ndarray
+        ``c0 = A_u K_H K_qU0 K_S omega_nv^2``, the control numerator ``N_1`` of Eq. (17).
+
+    Examples
+    --------
+    Built by :func:`open_loop_coefficients`.
+    """
 
     a: tuple[float, ...]
     b: tuple[float, ...]
@@ -154,17 +176,27 @@ def open_loop_coefficients(plant: LinearPlant, **arrays) -> OpenLoopCoefficients
     OpenLoopCoefficients
         ``a`` (denominator), ``b`` (disturbance numerator), ``c0`` (control numerator), ascending powers of s.
 
+    Raises
+    ------
+    ValueError
+        When ``plant`` is not a :class:`LinearPlant`, an array names no field, or an array is not finite or out of its
+        field's range.
+
     References
     ----------
     Eq. (16) of Ledezma Perez et al. (2018).
 
     Examples
     --------
-    >>> p = LinearPlant(k_qu=5.6e-5, k_c=6.4e-13, k_h=2.24e6, a_u=1.5833e-3, m=13.1, f_v=100.0, k_s=2e7,
-    ...                 omega_nv=1099.0, xi_v=0.9)
+    The static gain ``c0/a0`` of ``F_e/U_C`` is ``K_qU A_u/K_c`` = 1.6e5 N/V, and arrays give one plant each:
+
+    >>> p = LinearPlant(k_qu=4e-5, k_c=2.5e-13, k_h=1e7, a_u=1e-3, m=10.0, f_v=100.0, k_s=1e7, omega_nv=1000.0,
+    ...                 xi_v=0.6)
     >>> c = open_loop_coefficients(p)
-    >>> round(c.c0 / c.a[0] / 1.5833e-3 / 8.75e7, 6)
-    1.0
+    >>> round(c.c0 / c.a[0], 6)
+    160000.0
+    >>> open_loop_coefficients(p, k_h=np.array([1e6, 1e7])).c0.shape
+    (2,)
     """
     p = _plant(plant)
     fields = ("k_qu", "k_c", "k_h", "a_u", "m", "f_v", "k_s", "omega_nv", "xi_v")
@@ -219,8 +251,8 @@ def open_loop_tf(plant: LinearPlant):
 
     Examples
     --------
-    >>> p = LinearPlant(k_qu=5.6e-5, k_c=6.4e-13, k_h=2.24e6, a_u=1.5833e-3, m=13.1, f_v=100.0, k_s=2e7,
-    ...                 omega_nv=1099.0, xi_v=0.9)
+    >>> p = LinearPlant(k_qu=4e-5, k_c=2.5e-13, k_h=1e7, a_u=1e-3, m=10.0, f_v=100.0, k_s=1e7, omega_nv=1000.0,
+    ...                 xi_v=0.6)
     >>> float(open_loop_tf(p)[1].dcgain())
     0.0
     """
@@ -251,14 +283,19 @@ def linear_state_space(plant: LinearPlant) -> control.StateSpace:
     control.StateSpace
         Inputs ``U_C`` [V], ``x_L`` [m]; output ``F_e`` [N].
 
+    Raises
+    ------
+    ValueError
+        When ``plant`` is not a :class:`LinearPlant`.
+
     References
     ----------
     Eqs. (1), (9), (10), (14), (15) of Ledezma Perez et al. (2018).
 
     Examples
     --------
-    >>> p = LinearPlant(k_qu=5.6e-5, k_c=6.4e-13, k_h=2.24e6, a_u=1.5833e-3, m=13.1, f_v=100.0, k_s=2e7,
-    ...                 omega_nv=1099.0, xi_v=0.9)
+    >>> p = LinearPlant(k_qu=4e-5, k_c=2.5e-13, k_h=1e7, a_u=1e-3, m=10.0, f_v=100.0, k_s=1e7, omega_nv=1000.0,
+    ...                 xi_v=0.6)
     >>> sys = linear_state_space(p)
     >>> sys.nstates, sys.ninputs
     (5, 2)
@@ -295,16 +332,23 @@ def reduced_tf(plant: LinearPlant) -> control.TransferFunction:
     control.TransferFunction
         ``F_e/U_C`` [N/V].
 
+    Raises
+    ------
+    ValueError
+        When ``plant`` is not a :class:`LinearPlant`.
+
     References
     ----------
     Eq. (18) of Ledezma Perez et al. (2018).
 
     Examples
     --------
-    >>> p = LinearPlant(k_qu=5.6e-5, k_c=6.4e-13, k_h=2.24e6, a_u=1.5833e-3, m=13.1, f_v=100.0, k_s=2e7,
-    ...                 omega_nv=1099.0, xi_v=0.9)
-    >>> round(float(reduced_tf(p).dcgain()) / (1.5833e-3 * 5.6e-5 / 6.4e-13), 9)
-    1.0
+    Its static gain equals that of Eq. (16), ``K_qU A_u/K_c``:
+
+    >>> p = LinearPlant(k_qu=4e-5, k_c=2.5e-13, k_h=1e7, a_u=1e-3, m=10.0, f_v=100.0, k_s=1e7, omega_nv=1000.0,
+    ...                 xi_v=0.6)
+    >>> round(float(reduced_tf(p).dcgain()), 6), round(float(open_loop_tf(p)[0].dcgain()), 6)
+    (160000.0, 160000.0)
     """
     p = _plant(plant)
     d0, d1, w = (p.k_h + p.k_s) / p.m, p.f_v / p.m, p.omega_nv
@@ -332,17 +376,24 @@ def reduced_model_poles(plant: LinearPlant) -> dict:
         roots of ``s^2 + d1 s + d0`` and ``s^2 + e1 s + e0`` (complex pairs,
         positive imaginary part first).
 
+    Raises
+    ------
+    ValueError
+        When ``plant`` is not a :class:`LinearPlant`.
+
     References
     ----------
     Eq. (18) and Table 1 of Ledezma Perez et al. (2018).
 
     Examples
     --------
-    >>> p = LinearPlant(k_qu=5.6e-5, k_c=6.4e-13, k_h=1.5e7, a_u=1.5833e-3, m=13.1, f_v=100.0, k_s=9.8e7,
-    ...                 omega_nv=1099.0, xi_v=0.9)
+    A valve of ``omega_nv`` = 1000 rad/s and ``xi_v`` = 0.6 has its poles at ``-600 +- 800j``:
+
+    >>> p = LinearPlant(k_qu=4e-5, k_c=2.5e-13, k_h=1e7, a_u=1e-3, m=10.0, f_v=100.0, k_s=1e7, omega_nv=1000.0,
+    ...                 xi_v=0.6)
     >>> v = reduced_model_poles(p)["valve"][0]
-    >>> round(float(v.real), 1), round(float(v.imag), 1)
-    (-989.1, 479.0)
+    >>> round(float(v.real), 6), round(float(v.imag), 6)
+    (-600.0, 800.0)
     """
     p = _plant(plant)
     return {
@@ -371,8 +422,8 @@ def open_loop_poles(plant: LinearPlant) -> np.ndarray:
 
     Examples
     --------
-    >>> p = LinearPlant(k_qu=5.6e-5, k_c=6.4e-13, k_h=1.5e7, a_u=1.5833e-3, m=13.1, f_v=100.0, k_s=9.8e7,
-    ...                 omega_nv=1099.0, xi_v=0.9)
+    >>> p = LinearPlant(k_qu=4e-5, k_c=2.5e-13, k_h=1e7, a_u=1e-3, m=10.0, f_v=100.0, k_s=1e7, omega_nv=1000.0,
+    ...                 xi_v=0.6)
     >>> len(open_loop_poles(p))
     5
     """
@@ -413,16 +464,24 @@ def pole_table(plant: LinearPlant, k_h_values, *, k_h_rounding: float = 0.0) -> 
         pair and real pole from the roots of Eq. (16): ``mech_re_16``,
         ``mech_im_16``, ``hydraulic_16``.
 
+    Raises
+    ------
+    ValueError
+        When ``plant`` is not a :class:`LinearPlant`, a stiffness is not positive, or ``k_h_rounding`` is not finite.
+
     References
     ----------
     Eqs. (16), (18) and Table 1 of Ledezma Perez et al. (2018).
 
     Examples
     --------
-    >>> p = LinearPlant(k_qu=5.6e-5, k_c=6.4e-13, k_h=1.5e7, a_u=1.5833e-3, m=13.1, f_v=100.0, k_s=9.8e7,
-    ...                 omega_nv=1099.0, xi_v=0.9)
-    >>> pole_table(p, [1.5e7, 1.5e6])["valve_re"].round(1).tolist()
-    [-989.1, -989.1]
+    The valve poles do not depend on ``K_H``; the hydraulic pole scales with ``K_eq``:
+
+    >>> p = LinearPlant(k_qu=4e-5, k_c=2.5e-13, k_h=1e7, a_u=1e-3, m=10.0, f_v=100.0, k_s=1e7, omega_nv=1000.0,
+    ...                 xi_v=0.6)
+    >>> t = pole_table(p, [1e7, 1e6])
+    >>> t["valve_re"].round(6).tolist(), t["hydraulic"].round(4).tolist()
+    ([-600.0, -600.0], [-1.25, -0.2273])
     """
     base = _plant(plant)
     rows = []
@@ -475,15 +534,21 @@ def pole_structure(plant: LinearPlant, k_h_values, *, f_v: float | None = None, 
         pole is below ``dominance_ratio`` of the others in every row and more so
         as ``K_H`` falls; ``insensitive`` (bool); ``elasticity`` [-].
 
+    Raises
+    ------
+    ValueError
+        When ``plant`` is not a :class:`LinearPlant`, ``model`` is not one of the two, ``dominance_ratio`` or
+        ``elasticity_limit`` is not positive, or fewer than two (positive) stiffnesses are given.
+
     References
     ----------
     Eqs. (16), (18), Table 1 and Sec. 3.1.2 of Ledezma Perez et al. (2018).
 
     Examples
     --------
-    >>> p = LinearPlant(k_qu=5.6e-5, k_c=6.4e-13, k_h=1.5e7, a_u=1.5833e-3, m=13.1, f_v=100.0, k_s=9.8e7,
-    ...                 omega_nv=1099.0, xi_v=0.9)
-    >>> out = pole_structure(p, [1.5e7, 1.5e6, 1.5e5])
+    >>> p = LinearPlant(k_qu=4e-5, k_c=2.5e-13, k_h=1e7, a_u=1e-3, m=10.0, f_v=100.0, k_s=1e7, omega_nv=1000.0,
+    ...                 xi_v=0.6)
+    >>> out = pole_structure(p, [1e7, 1e6, 1e5])
     >>> out["dominant"], out["insensitive"]
     (True, True)
     """
@@ -522,7 +587,13 @@ def stiffness_for_hydraulic_pole(plant: LinearPlant, pole):
     Returns
     -------
     float or numpy.ndarray
-        ``K_H = 1 / (1/K_eq - 1/K_S)`` with ``K_eq = -pole A_u^2 / K_c``.
+        ``K_H = 1 / (1/K_eq - 1/K_S)`` [N/m] with ``K_eq = -pole A_u^2 / K_c``.
+
+    Raises
+    ------
+    ValueError
+        When ``plant`` is not a :class:`LinearPlant`, ``pole`` is not finite, ``plant.k_c`` is zero, or the pole needs a
+        ``K_eq`` outside ``(0, K_S)``.
 
     References
     ----------
@@ -530,10 +601,13 @@ def stiffness_for_hydraulic_pole(plant: LinearPlant, pole):
 
     Examples
     --------
-    >>> p = LinearPlant(k_qu=5.6e-5, k_c=6.4e-13, k_h=1.5e7, a_u=1.5833e-3, m=13.1, f_v=100.0, k_s=9.8e7,
-    ...                 omega_nv=1099.0, xi_v=0.9)
-    >>> round(stiffness_for_hydraulic_pole(p, p.hydraulic_pole) / 1e7, 9)
-    1.5
+    A pole at -1/s needs ``K_eq = A_u^2/K_c`` = 4e6 N/m, so ``K_H = 1/(1/4e6 - 1/1e7)``; the plant's own pole
+    gives its own stiffness back:
+
+    >>> p = LinearPlant(k_qu=4e-5, k_c=2.5e-13, k_h=1e7, a_u=1e-3, m=10.0, f_v=100.0, k_s=1e7, omega_nv=1000.0,
+    ...                 xi_v=0.6)
+    >>> round(stiffness_for_hydraulic_pole(p, -1.0)), round(stiffness_for_hydraulic_pole(p, p.hydraulic_pole))
+    (6666667, 10000000)
     """
     p = _plant(plant)
     pole = finite("pole", pole)
@@ -569,16 +643,24 @@ def friction_for_mechanical_pole(plant: LinearPlant, real_part, *, model: str = 
     float or numpy.ndarray
         ``f_v`` [N s/m].
 
+    Raises
+    ------
+    ValueError
+        When ``plant`` is not a :class:`LinearPlant`, ``real_part`` is not finite or not negative, ``model`` is not one of
+        the two, ``bracket`` is not positive, or (``"eq16"``) ``bracket`` does not enclose the friction.
+
     References
     ----------
     Eqs. (16), (18) and Table 1 of Ledezma Perez et al. (2018).
 
     Examples
     --------
-    >>> p = LinearPlant(k_qu=5.6e-5, k_c=6.4e-13, k_h=1.5e7, a_u=1.5833e-3, m=13.1, f_v=100.0, k_s=9.8e7,
-    ...                 omega_nv=1099.0, xi_v=0.9)
-    >>> round(friction_for_mechanical_pole(p, -11.6), 2)
-    303.92
+    Eq. (18): ``f_v = -2 M Re`` (here 2 x 10 kg x 8/s); the roots of Eq. (16) need a little less:
+
+    >>> p = LinearPlant(k_qu=4e-5, k_c=2.5e-13, k_h=1e7, a_u=1e-3, m=10.0, f_v=100.0, k_s=1e7, omega_nv=1000.0,
+    ...                 xi_v=0.6)
+    >>> friction_for_mechanical_pole(p, -8.0), round(friction_for_mechanical_pole(p, -8.0, model="eq16"), 2)
+    (160.0, 147.5)
     """
     p = _plant(plant) if k_h is None else replace(_plant(plant), k_h=k_h)
     re = finite("real_part", real_part)
@@ -625,6 +707,12 @@ def calibrated_mechanical_poles(plant: LinearPlant, k_h_values, *, real_part: fl
         ``f_v`` [N s/m] and ``f_v_range`` (fitted to the ends of the rounding);
         ``mech_re`` [1/s] (one per row) and ``mech_re_bound`` [1/s].
 
+    Raises
+    ------
+    ValueError
+        When ``plant`` is not a :class:`LinearPlant`, a stiffness is not positive, ``rounding`` is negative or not finite,
+        ``model`` is not one of the two, or :func:`friction_for_mechanical_pole` finds no friction.
+
     References
     ----------
     Eqs. (16), (18) and Table 1 of Ledezma Perez et al. (2018).
@@ -633,11 +721,11 @@ def calibrated_mechanical_poles(plant: LinearPlant, k_h_values, *, real_part: fl
     --------
     In Eq. (18) the real part is the same in every row:
 
-    >>> p = LinearPlant(k_qu=5.6e-5, k_c=6.4e-13, k_h=1.5e7, a_u=1.5833e-3, m=13.1, f_v=100.0, k_s=9.8e7,
-    ...                 omega_nv=1099.0, xi_v=0.9)
-    >>> out = calibrated_mechanical_poles(p, [1.5e7, 1.5e6], real_part=-11.6, rounding=0.05, model="eq18")
-    >>> [round(float(x), 9) for x in out["mech_re"]], round(out["f_v"], 2)
-    ([-11.6, -11.6], 303.92)
+    >>> p = LinearPlant(k_qu=4e-5, k_c=2.5e-13, k_h=1e7, a_u=1e-3, m=10.0, f_v=100.0, k_s=1e7, omega_nv=1000.0,
+    ...                 xi_v=0.6)
+    >>> out = calibrated_mechanical_poles(p, [1e7, 1e6], real_part=-8.0, rounding=0.05, model="eq18")
+    >>> [round(float(x), 9) for x in out["mech_re"]], round(out["f_v"], 6), out["f_v_range"]
+    ([-8.0, -8.0], 160.0, (159.0, 161.0))
     """
     k_h = positive("k_h_values", k_h_values).ravel()
     rounding = float(finite("rounding", rounding))
@@ -675,10 +763,19 @@ def comparison_frequencies(plant: LinearPlant, *, w_min: float = 0.01, w_max: fl
     numpy.ndarray
         Sorted unique frequencies [rad/s].
 
+    Raises
+    ------
+    ValueError
+        When ``plant`` is not a :class:`LinearPlant`, or the band or ``points`` breaks its bounds.
+
+    References
+    ----------
+    Sec. 3.1.2 of Ledezma Perez et al. (2018) (the comparison of Eqs. 16 and 18).
+
     Examples
     --------
-    >>> p = LinearPlant(k_qu=5.6e-5, k_c=6.4e-13, k_h=2.24e6, a_u=1.5833e-3, m=13.1, f_v=100.0, k_s=9.8e7,
-    ...                 omega_nv=1099.0, xi_v=0.9)
+    >>> p = LinearPlant(k_qu=4e-5, k_c=2.5e-13, k_h=1e7, a_u=1e-3, m=10.0, f_v=100.0, k_s=1e7, omega_nv=1000.0,
+    ...                 xi_v=0.6)
     >>> w = comparison_frequencies(p, w_max=1e3)
     >>> float(w[0]), float(w[-1])
     (0.01, 1000.0)
@@ -717,15 +814,21 @@ def reduced_model_error(plant: LinearPlant, *, w_min: float = 0.01, w_max: float
         (:func:`mechrepro.signal.steps.max_bode_difference`); ``w_phase_peak``
         [rad/s]: where the phase differs most.
 
+    Raises
+    ------
+    ValueError
+        When ``plant`` is not a :class:`LinearPlant`, the band is not ``0 < w_min < w_max``, ``phase_limit`` is not positive,
+        or a replaced value breaks its :class:`LinearPlant` bound.
+
     References
     ----------
     Sec. 3.1.2 (Eq. 18 as an approximation of Eq. 16) of Ledezma Perez et al. (2018).
 
     Examples
     --------
-    >>> p = LinearPlant(k_qu=5.6e-5, k_c=6.4e-13, k_h=2.24e6, a_u=1.5833e-3, m=13.1, f_v=100.0, k_s=9.8e7,
-    ...                 omega_nv=1099.0, xi_v=0.9)
-    >>> reduced_model_error(p, w_max=150.0)["mag_db"] < 1e-3
+    >>> p = LinearPlant(k_qu=4e-5, k_c=2.5e-13, k_h=1e7, a_u=1e-3, m=10.0, f_v=100.0, k_s=1e7, omega_nv=1000.0,
+    ...                 xi_v=0.6)
+    >>> reduced_model_error(p, w_max=100.0)["mag_db"] < 1e-3
     True
     """
     p = _plant(plant)
@@ -780,16 +883,24 @@ def reduced_model_joint_search(plant: LinearPlant, *, mag_db: float, phase_deg: 
         ``distance`` [-]: the smallest distance found (> 1: no searched point gives both);
         ``point``: its inputs; ``mag_db``, ``phase_deg`` there; ``evaluations``.
 
+    Raises
+    ------
+    ValueError
+        When ``plant`` is not a :class:`LinearPlant`, a tolerance is not positive, there is no ``box`` and ``starts`` is not
+        a ``SweepResult``, ``box`` has no continuous (low, high) input, or a range is not positive.
+
     References
     ----------
     Sec. 3.1.2 of Ledezma Perez et al. (2018).
 
     Examples
     --------
-    >>> p = LinearPlant(k_qu=5.6e-5, k_c=6.4e-13, k_h=2.24e6, a_u=1.5833e-3, m=13.1, f_v=100.0, k_s=9.8e7,
-    ...                 omega_nv=1099.0, xi_v=0.9)
-    >>> out = reduced_model_joint_search(p, mag_db=0.2, phase_deg=0.003, mag_tol=0.05, phase_tol=0.0005,
-    ...                                  box={"w_max": (150.0, 1e4)}, maxiter=10)
+    A made-up pair no band of this plant gives (a 5 dB difference):
+
+    >>> p = LinearPlant(k_qu=4e-5, k_c=2.5e-13, k_h=1e7, a_u=1e-3, m=10.0, f_v=100.0, k_s=1e7, omega_nv=1000.0,
+    ...                 xi_v=0.6)
+    >>> out = reduced_model_joint_search(p, mag_db=5.0, phase_deg=1.0, mag_tol=0.05, phase_tol=0.0005,
+    ...                                  box={"w_max": (100.0, 1e4)}, maxiter=10)
     >>> out["distance"] > 1
     True
     """
@@ -859,14 +970,19 @@ def reduced_disturbance_tf(plant: LinearPlant) -> control.TransferFunction:
     control.TransferFunction
         ``F_e/X_L`` [N/m].
 
+    Raises
+    ------
+    ValueError
+        When ``plant`` is not a :class:`LinearPlant`.
+
     References
     ----------
     Eqs. (9), (10), (14), (15), (18) and Sec. 3.1.1 of Ledezma Perez et al. (2018).
 
     Examples
     --------
-    >>> p = LinearPlant(k_qu=5.6e-5, k_c=6.4e-13, k_h=2.24e6, a_u=1.5833e-3, m=13.1, f_v=100.0, k_s=2e7,
-    ...                 omega_nv=1099.0, xi_v=0.9)
+    >>> p = LinearPlant(k_qu=4e-5, k_c=2.5e-13, k_h=1e7, a_u=1e-3, m=10.0, f_v=100.0, k_s=1e7, omega_nv=1000.0,
+    ...                 xi_v=0.6)
     >>> g = reduced_disturbance_tf(p)
     >>> round(float(g.num[0][0][0] / g.den[0][0][0]) / p.k_eq, 9)
     -1.0
@@ -902,21 +1018,27 @@ def output_impedance(plant: LinearPlant, *, band=(1.0, 100.0), points: int = 50,
         :func:`reduced_disturbance_tf` (``-K_eq``); ``dc`` [N/m]: ``F_e/X_L`` at 0
         (0: the zero at the origin); ``band_mean`` [N/m].
 
+    Raises
+    ------
+    ValueError
+        When ``plant`` is not a :class:`LinearPlant`, ``band`` is not positive with low < high, or ``controller`` is not a
+        proper SISO system.
+
     References
     ----------
     Eqs. (16)-(17) and Sec. 3.1.1 of Ledezma Perez et al. (2018).
 
     Examples
     --------
-    >>> p = LinearPlant(k_qu=5.6e-5, k_c=6.4e-13, k_h=2.24e6, a_u=1.5833e-3, m=13.1, f_v=100.0, k_s=2e7,
-    ...                 omega_nv=1099.0, xi_v=0.9)
+    >>> p = LinearPlant(k_qu=4e-5, k_c=2.5e-13, k_h=1e7, a_u=1e-3, m=10.0, f_v=100.0, k_s=1e7, omega_nv=1000.0,
+    ...                 xi_v=0.6)
     >>> out = output_impedance(p)
     >>> out["dc"], round(out["initial"] / p.k_s, 9)
     (0.0, -1.0)
 
     With a PI controller, the initial value of the closed loop of Eq. (17) is still ``-K_S``:
 
-    >>> round(output_impedance(p, controller=control.tf([5e-4, 2e-3], [1.0, 0.0]))["initial_closed_loop"] / p.k_s, 9)
+    >>> round(output_impedance(p, controller=control.tf([1e-3, 2e-3], [1.0, 0.0]))["initial_closed_loop"] / p.k_s, 9)
     -1.0
     """
     p = _plant(plant)
@@ -969,9 +1091,11 @@ def lower_output_impedance(plant: LinearPlant, other: LinearPlant, *, w_low: flo
 
     Examples
     --------
-    >>> p = LinearPlant(k_qu=5.6e-5, k_c=6.4e-13, k_h=2.24e6, a_u=1.5833e-3, m=13.1, f_v=100.0, k_s=2e7,
-    ...                 omega_nv=1099.0, xi_v=0.9)
-    >>> lower_output_impedance(p, replace(p, k_h=1.37e7), w_low=1.0, w_high=100.0)
+    A softer oil spring (1e6 against 1e7 N/m) lowers it:
+
+    >>> p = LinearPlant(k_qu=4e-5, k_c=2.5e-13, k_h=1e7, a_u=1e-3, m=10.0, f_v=100.0, k_s=1e7, omega_nv=1000.0,
+    ...                 xi_v=0.6)
+    >>> lower_output_impedance(replace(p, k_h=1e6), p, w_low=1.0, w_high=100.0)
     True
     """
     band = (w_low, w_high)
@@ -1005,17 +1129,25 @@ def implied_by_poles(plant: LinearPlant, k_h: float, *, hydraulic=None, mech_re=
         stiffness for which ``|pole|^2 = (K_H + K_S)/M`` (Eq. 18's ``d0``) with the
         computed real part.
 
+    Raises
+    ------
+    ValueError
+        When ``plant`` is not a :class:`LinearPlant`, ``k_h`` is not positive, a printed value is not finite, or it cannot be
+        met (:func:`stiffness_for_hydraulic_pole`, :func:`friction_for_mechanical_pole`).
+
     References
     ----------
     Eqs. (16), (18) and Table 1 of Ledezma Perez et al. (2018).
 
     Examples
     --------
-    >>> p = LinearPlant(k_qu=5.6e-5, k_c=6.4e-13, k_h=1.5e7, a_u=1.5833e-3, m=13.1, f_v=100.0, k_s=9.8e7,
-    ...                 omega_nv=1099.0, xi_v=0.9)
-    >>> out = implied_by_poles(p, 1.5e7, hydraulic=p.hydraulic_pole / 2)
-    >>> round(out["scale"], 12), out["k_h"] < 1.5e7
-    (0.5, True)
+    Half the plant's hydraulic pole needs half its ``K_eq`` (2.5e6 N/m), so ``K_H = 1/(1/2.5e6 - 1/1e7)``:
+
+    >>> p = LinearPlant(k_qu=4e-5, k_c=2.5e-13, k_h=1e7, a_u=1e-3, m=10.0, f_v=100.0, k_s=1e7, omega_nv=1000.0,
+    ...                 xi_v=0.6)
+    >>> out = implied_by_poles(p, 1e7, hydraulic=p.hydraulic_pole / 2)
+    >>> round(out["scale"], 12), round(out["k_h"])
+    (0.5, 3333333)
     """
     p = replace(_plant(plant), k_h=float(positive("k_h", k_h)))
     out = {}
@@ -1054,16 +1186,23 @@ def table1_diagnosis(plant: LinearPlant, rows: dict, *, hydraulic: dict, mech_im
         area that factor needs with the other inputs as printed; ``kh_im_lo``, ``kh_im_hi`` [N/m]:
         the stiffness range the first row's imaginary part allows.
 
+    Raises
+    ------
+    ValueError
+        When ``rows`` is empty, a row lacks its printed pole or imaginary part, ``plant`` is not a :class:`LinearPlant`, or a
+        printed value cannot be met (:func:`implied_by_poles`).
+
     References
     ----------
     Eqs. (16), (18) and Table 1 of Ledezma Perez et al. (2018).
 
     Examples
     --------
-    >>> p = LinearPlant(k_qu=5.6e-5, k_c=6.4e-13, k_h=1.5e7, a_u=1.5833e-3, m=13.1, f_v=100.0, k_s=9.8e7,
-    ...                 omega_nv=1099.0, xi_v=0.9)
-    >>> pole = replace(p, k_h=1.5e7).hydraulic_pole
-    >>> d = table1_diagnosis(p, {"1": 1.5e7}, hydraulic={"1": pole / 2}, mech_im={"1": (2930.0, 2940.0)})
+    Made-up "printed" values: half the plant's hydraulic pole and an imaginary part near ``sqrt(2e6)``:
+
+    >>> p = LinearPlant(k_qu=4e-5, k_c=2.5e-13, k_h=1e7, a_u=1e-3, m=10.0, f_v=100.0, k_s=1e7, omega_nv=1000.0,
+    ...                 xi_v=0.6)
+    >>> d = table1_diagnosis(p, {"1": 1e7}, hydraulic={"1": p.hydraulic_pole / 2}, mech_im={"1": (1410.0, 1420.0)})
     >>> round(d["pole_factor"], 12), round(d["kc_needed"] / p.k_c, 12)
     (0.5, 0.5)
     """
@@ -1108,17 +1247,25 @@ def table1_study(plant: LinearPlant, k_hn: float, *, real_part: float, real_part
         ``poles``: :func:`pole_table` with the friction fitted on the roots of Eq. (16);
         ``structure``: :func:`pole_structure` at that friction (Eq. 16's roots).
 
+    Raises
+    ------
+    ValueError
+        When ``k_hn`` or a fraction is not positive, ``plant`` is not a :class:`LinearPlant`, or the calibration fails
+        (:func:`calibrated_mechanical_poles`).
+
     References
     ----------
     Eqs. (16), (18) and Table 1 of Ledezma Perez et al. (2018).
 
     Examples
     --------
-    >>> p = LinearPlant(k_qu=5.6e-5, k_c=6.4e-13, k_h=1.5e7, a_u=1.5833e-3, m=13.1, f_v=100.0, k_s=9.8e7,
-    ...                 omega_nv=1099.0, xi_v=0.9)
-    >>> out = table1_study(p, 1.5e7, real_part=-11.6)
+    The friction fitted on the first row reproduces its real part there (made-up target -8/s):
+
+    >>> p = LinearPlant(k_qu=4e-5, k_c=2.5e-13, k_h=1e7, a_u=1e-3, m=10.0, f_v=100.0, k_s=1e7, omega_nv=1000.0,
+    ...                 xi_v=0.6)
+    >>> out = table1_study(p, 1e7, real_part=-8.0)
     >>> list(out["rows"]), round(float(out["poles"]["mech_re_16"].iloc[0]), 9), out["structure"]["dominant"]
-    (['1', '0.1', '0.01'], -11.6, True)
+    (['1', '0.1', '0.01'], -8.0, True)
     """
     k_hn = float(positive("k_hn", k_hn))
     rows = {f"{float(f):g}": float(f) * k_hn for f in positive("fractions", fractions).ravel()}
