@@ -32,22 +32,10 @@ from collections.abc import Iterator
 import mechrepro
 import pytest
 
-# Modules not yet brought to the standard: the test skips them, saying so. The lead empties this set as the
-# modules are documented; a module that passes must leave it (test_pending_modules_still_have_gaps).
-# The counts are the gaps found when the allowlist was written (`python tests/test_docstrings.py <module>`
-# lists them); the machinery (book.*), validation, doe, signal.spectra, qft.examples and toolpath.gcode are
-# done and checked, and so are sweep, the air engine, gage R&R, gear, heat pump, ISF and the tool-path writers.
-PENDING = {
-    # paper 01 (hydraulic force control)
-    "mechrepro.hydraulics.design",  # 6 gaps
-    "mechrepro.hydraulics.linear",  # 15 gaps
-    "mechrepro.hydraulics.nonlinear",  # 13 gaps
-    "mechrepro.hydraulics.qft_problem",  # 12 gaps
-    "mechrepro.hydraulics.sizing",  # 4 gaps
-    "mechrepro.hydraulics.stiffness",  # 20 gaps
-    "mechrepro.hydraulics.system",  # 8 gaps
-    "mechrepro.hydraulics.valve",  # 9 gaps
-}
+# Modules not yet brought to the standard: the test skips them, saying so. A module that passes must leave it
+# (test_pending_modules_still_have_gaps). Every module of the package is documented now; the set is empty and
+# may only stay so (a new module comes documented).
+PENDING: set[str] = set()
 
 VALIDATION_CHECKS = {"finite", "nonnegative", "positive", "check_fields"}
 SECTION = re.compile(r"^(?P<title>[A-Z][A-Za-z ]+)\n-{3,}\s*$", re.M)
