@@ -233,3 +233,11 @@ def test_valve_inputs_span_the_printed_digit_and_table2():
     assert xi.central == valve.xi_v
     with pytest.raises(ValueError, match="xi_v"):
         h.valve_inputs(valve, {"omega_nv": box["omega_nv"]})
+
+
+def test_review_refusals_name_the_problem():
+    pipes = h.system_from_tables(DATA, line="pipe", k_s=2e7, f_v=100.0)
+    with pytest.raises(ValueError, match="k_qu"):
+        h.load_pressure_for_flow_gain(pipes.valve, -3e-5)
+    with pytest.raises(ValueError, match="crossover"):  # a loop far below 1 everywhere has no crossover
+        h.loop_diagnosis(pipes.linear_plant(), control.tf([1e-9, 1e-9], [1.0, 0.0]))

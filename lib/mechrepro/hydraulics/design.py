@@ -183,7 +183,8 @@ class ForceControlDesigns:
         Raises
         ------
         ValueError
-            When ``line`` is not a key of ``templates`` or no specification starts with ``spec``.
+            When ``line`` is not a key of ``templates``, no verification of that line is in ``checks``, or no
+            specification starts with ``spec``.
 
         Examples
         --------
@@ -191,7 +192,9 @@ class ForceControlDesigns:
         """
         if line not in self.templates:
             raise ValueError(f"line must be one of {sorted(self.templates)}, got {line!r}")
-        label = next(k for k in self.checks if k.startswith(line))
+        label = next((k for k in self.checks if k.startswith(line)), None)
+        if label is None:
+            raise ValueError(f"no verification of the {line!r} design among {sorted(self.checks)}")
         return worst_case(self.checks[label], spec, self.templates[line].cases)
 
 
@@ -311,7 +314,8 @@ def loop_diagnosis(plant: LinearPlant, controller, prefilter=None, *, t_end: flo
     Raises
     ------
     ValueError
-        When ``controller`` has no zero (the dipole argument needs a PI controller).
+        When ``controller`` has no zero (the dipole argument needs a PI controller), or the loop gain does not
+        cross 1 between 1e-2 and 1e4 rad/s.
 
     References
     ----------
@@ -344,6 +348,8 @@ def loop_diagnosis(plant: LinearPlant, controller, prefilter=None, *, t_end: flo
     slow = complex(poles[np.argmin(np.abs(poles - zero))])
     w = np.geomspace(1e-2, 1e4, 4001)
     mag = np.abs(np.asarray(control.frequency_response(L, w).complex).ravel())
+    if not (mag[0] >= 1.0 and np.any(mag < 1.0)):
+        raise ValueError("the loop gain |L| does not fall through 1 between 1e-2 and 1e4 rad/s: no crossover to report")
     k = int(np.argmax(mag < 1.0))
     crossover = float(np.exp(np.interp(0.0, [np.log(mag[k]), np.log(mag[k - 1])], [np.log(w[k]), np.log(w[k - 1])])))
     num, den = (np.ravel(c[0][0]) for c in control.tfdata(T))

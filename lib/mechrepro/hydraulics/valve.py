@@ -25,7 +25,7 @@ from dataclasses import dataclass
 import control
 import numpy as np
 
-from ..validation import check_fields, finite, scalar_or_array
+from ..validation import check_fields, finite, positive, scalar_or_array
 
 __all__ = [
     "Valve",
@@ -444,7 +444,7 @@ def load_pressure_for_flow_gain(valve: Valve, k_qu):
     Raises
     ------
     ValueError
-        When ``valve`` is not a :class:`Valve` or ``k_qu`` is not finite.
+        When ``valve`` is not a :class:`Valve` or ``k_qu`` is not finite and positive.
 
     References
     ----------
@@ -459,7 +459,7 @@ def load_pressure_for_flow_gain(valve: Valve, k_qu):
     2.0
     """
     v = _valve(valve)
-    k_qu = finite("k_qu", k_qu)
+    k_qu = positive("k_qu", k_qu)
     return scalar_or_array(v.dp - 2.0 * (k_qu * v.u_n / v.k_vp) ** 2)
 
 
