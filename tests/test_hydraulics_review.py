@@ -241,3 +241,55 @@ def test_review_refusals_name_the_problem():
         h.load_pressure_for_flow_gain(pipes.valve, -3e-5)
     with pytest.raises(ValueError, match="crossover"):  # a loop far below 1 everywhere has no crossover
         h.loop_diagnosis(pipes.linear_plant(), control.tf([1e-9, 1e-9], [1.0, 0.0]))
+
+
+def test_table1_common_friction_brackets_the_calibration():
+    """The frictions whose Eq. (16) roots print as row 1 contain the calibrated one; the common interval of all
+    rows lies inside each row's interval (made-up printed values: the roots at one friction, rounded)."""
+    p = h.LinearPlant(k_qu=4e-5, k_c=2.5e-13, k_h=1e7, a_u=1e-3, m=10.0, f_v=100.0, k_s=1e7, omega_nv=1000.0,
+                      xi_v=0.6)
+    exact = h.table1_study(p, 1e7, real_part=-8.0)["poles"]["mech_re_16"].round(1).tolist()
+    printed = {lab: (v, 0.05) for lab, v in zip(("1", "0.1", "0.01"), exact, strict=True)}
+    t1 = h.table1_study(p, 1e7, real_part=exact[0], real_part_rounding=0.05, printed_real_parts=printed)
+    lo, hi = t1["common_f_v"]
+    assert lo <= hi
+    for a, b in t1["f_v_per_row"].values():
+        assert a <= lo <= hi <= b
+    assert t1["f_v_per_row"]["1"][0] <= t1["calibration"]["eq16"]["f_v"] <= t1["f_v_per_row"]["1"][1]
+    with pytest.raises(ValueError, match="lacks the rows"):
+        h.table1_study(p, 1e7, real_part=-8.0, printed_real_parts={"1": (-8.0, 0.05)})
+
+
+def test_reduced_model_gain_phase_ratio_is_of_order_one():
+    """Eqs. (16) and (18) share their end gains and are minimum phase: magnitude and phase differences go
+    together (Bode's gain-phase relation), whatever the stiffness."""
+    p = h.LinearPlant(k_qu=4e-5, k_c=2.5e-13, k_h=1e7, a_u=1e-3, m=10.0, f_v=100.0, k_s=1e7, omega_nv=1000.0,
+                      xi_v=0.6)
+    for k_h in (1e6, 1e7):
+        e = h.reduced_model_error(p, k_h=k_h, printed={"mag_db": 1.0, "mag_tol": 0.05, "phase_deg": 1e-3,
+                                                        "phase_tol": 5e-4})
+        assert 0.05 < e["np_per_rad"] < 20 and e["pair_within"] is False
+    with pytest.raises(ValueError, match="printed lacks"):
+        h.reduced_model_error(p, printed={"mag_db": 0.2})
+
+
+def _fast_to(k):
+    return control.tf([k], [1e-3, 1.0])
+
+
+def test_step_response_tube_reading():
+    """The tube test of Sec. 4: a response inside a wide tube leaves it by nothing; one below a lower limit that
+    rises to twice the step leaves it by more than the step."""
+    pipes = h.system_from_tables(DATA, line="pipe", k_s=2e7, f_v=100.0)
+    sc = h.ForceStepScenario(step_force=4e3, step_time=2.0, t_start=1.5, t_end=3.0)
+    common = dict(controller=control.tf([0.0005, 0.002], [1.0, 0.0]), prefilter=control.tf([484.0], [1.0, 44.0, 484.0]),
+                  overshoot_max=1.0, settling_range=(0.1, 0.3), f_v=3e4, window=0.4)
+    wide = h.step_response_study(pipes, sc, tube=(_fast_to(2.0), control.tf([0.0], [1.0])), reading="tube", **common)
+    assert wide["tube_excess"] == 0.0 and wide["misses_specs"] is False  # all three start at 0
+    high = h.step_response_study(pipes, sc, tube=(_fast_to(3.0), _fast_to(2.0)), reading="tube", **common)
+    assert high["tube_excess"] > 100 and high["misses_specs"] is True  # at least the gap between 2 and 1
+    lenient = h.step_response_study(pipes, sc, tube=(_fast_to(3.0), _fast_to(2.0)), reading="tube",
+                                    tube_tolerance=250.0, **common)
+    assert lenient["misses_specs"] is False
+    with pytest.raises(ValueError, match="needs the tracking limits"):
+        h.step_response_study(pipes, sc, reading="tube", **common)

@@ -178,3 +178,40 @@ def test_pushed_corner_of_carnot_cop_is_the_smallest_and_largest_lift():
         "t_sink_celsius": 40.0, "t_source_celsius": 15.0}
     with pytest.raises(ValueError, match="no column 'cop'"):
         pushed_corner(swings, CARNOT, "cop", 1.0, central)
+
+
+def test_with_points_counts_a_point_the_sample_missed():
+    inputs = [Uniform("x", -1.0, 1.0, "demo"), Choice("k", (1.0, 2.0), "demo")]
+    res = sweep(_corner_only, inputs, samples=8, processes=1)
+    assert res.fraction("hit") == 0.0 and res.range("y")[1] < 2.0
+    more = res.with_points([{"x": 1.0, "k": 2.0}])
+    assert more.samples == res.samples + 1 and res.samples == 8  # the original is unchanged
+    assert more.fraction("hit") == 1 / 10 and more.range("y")[1] == 2.0
+    assert more.frame.iloc[-1]["x"] == 1.0
+    with pytest.raises(ValueError, match="outside"):
+        res.with_points([{"x": 1.5}])
+    with pytest.raises(ValueError, match="not inputs"):
+        res.with_points([{"z": 0.0}])
+    with pytest.raises(ValueError, match="not one of"):
+        res.with_points([{"k": 3.0}])
+
+
+def _corner_only(x, k):
+    return {"y": x * k, "hit": bool(x * k > 1.99)}
+
+
+def test_corners_and_nan_aware_range():
+    from mechrepro.sweep import corners
+
+    ins = [Uniform("x", -1.0, 1.0, "demo"), Choice("k", (1.0, 2.0), "demo")]
+    pts = corners(ins, ["x", "k"])
+    assert len(pts) == 4 and {(p["x"], p["k"]) for p in pts} == {(-1.0, 1.0), (-1.0, 2.0), (1.0, 1.0), (1.0, 2.0)}
+    with pytest.raises(ValueError, match="distinct inputs"):
+        corners(ins, ["x", "x"])
+    res = sweep(_undefined_above_half, [Uniform("x", 0.0, 1.0, "demo")], samples=8, processes=1)
+    lo, hi = res.range("y")
+    assert not math.isnan(lo) and hi <= 0.5  # the undefined (NaN) values are left out, not propagated
+
+
+def _undefined_above_half(x):
+    return {"y": x if x <= 0.5 else math.nan}

@@ -39,18 +39,20 @@ and summarises.
 
 from __future__ import annotations
 
+import itertools
 import math
 import os
 from collections.abc import Callable, Mapping, Sequence
 from concurrent.futures import ProcessPoolExecutor
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 
 import numpy as np
 import pandas as pd
 from scipy.stats import qmc
 
-__all__ = ["SCHEDULER_ENV", "Choice", "SweepPlan", "SweepResult", "Uniform", "central_readings", "deciding_inputs",
-           "one_at_a_time", "pushed_corner", "sweep", "sweep_plans", "within_threshold", "within_threshold_of"]
+__all__ = ["SCHEDULER_ENV", "Choice", "SweepPlan", "SweepResult", "Uniform", "central_readings", "corners",
+           "deciding_inputs", "one_at_a_time", "pushed_corner", "sweep", "sweep_plans", "within_threshold",
+           "within_threshold_of"]
 
 #: the environment variable naming a Dask scheduler address (used when ``scheduler`` is not given)
 SCHEDULER_ENV = "MECHREPRO_SCHEDULER"
@@ -320,7 +322,7 @@ class SweepResult:
         return len(self.frame)
 
     def range(self, output: str = "value") -> tuple[float, float]:
-        """``(min, max)`` of a numeric output over the samples and the central point.
+        """``(min, max)`` of a numeric output over the samples and the central point, NaN values left out.
 
         Parameters
         ----------
@@ -339,10 +341,11 @@ class SweepResult:
         """
         col = self._column(output)
         values = np.append(col.to_numpy(dtype=float), float(self.central[output]))
-        return float(np.min(values)), float(np.max(values))
+        values = values[~np.isnan(values)]  # NaN: undefined there (a response that never settles)
+        return (float(np.min(values)), float(np.max(values))) if values.size else (math.nan, math.nan)
 
     def fraction(self, output: str = "value") -> float:
-        """The fraction of samples where a predicate output holds.
+        """The fraction of the evaluated points where a predicate output holds.
 
         Parameters
         ----------
@@ -352,14 +355,16 @@ class SweepResult:
         Returns
         -------
         float
-            The share of samples [-] (the central point not counted).
+            The share [-] of the samples and the central point (counted as :meth:`range` counts it, and as the
+            :meth:`robustness` record does, so a fraction quoted in prose is the one the claims table shows).
 
         Raises
         ------
         KeyError
             For an unknown output.
         """
-        return float(np.mean(self._column(output).astype(bool)))
+        holds = np.append(self._column(output).to_numpy(dtype=bool), bool(self.central[output]))
+        return float(np.mean(holds))
 
     def summary(self) -> pd.DataFrame:
         """One row per output: central, min, max (numbers) or fraction true (predicates).
@@ -383,6 +388,67 @@ class SweepResult:
                 rows.append({"output": out, "central": self.central[out], "min": None, "max": None,
                              "fraction true": None})
         return pd.DataFrame(rows).set_index("output")
+
+    def with_points(self, points: Sequence[Mapping], *, processes: int | None = 1) -> SweepResult:
+        """The sweep with further points of its box evaluated and appended to its samples.
+
+        For points a random sample rarely visits but a verdict must count: the end of a targeted search,
+        a corner, a witness. Every record built from the result (:meth:`range`, :meth:`fraction`,
+        :meth:`robustness`) then includes them; the Sobol indices stay those of the original sample.
+
+        Parameters
+        ----------
+        points : sequence of mapping
+            Input name -> value; inputs a point leaves out take their central value. Each value must lie in
+            its input's declared range (or be one of its options).
+        processes : int, optional
+            Worker processes for the evaluations (1: in this process).
+
+        Returns
+        -------
+        SweepResult
+            A new result; this one is unchanged.
+
+        Raises
+        ------
+        ValueError
+            If the result has no function to evaluate, a point names an input the sweep does not have, or a
+            value lies outside its declared range.
+
+        Examples
+        --------
+        >>> res = sweep(lambda x: {"pos": x > 2.9}, [Uniform("x", -1, 3, "demo")], samples=4, processes=1)
+        >>> res.fraction("pos"), round(res.with_points([{"x": 3.0}]).fraction("pos"), 3)  # of 5, then of 6 points
+        (0.0, 0.167)
+        """
+        if self.func is None:
+            raise ValueError("with_points: this result has no function to evaluate (it was not made by sweep)")
+        declared = {i.name: i for i in self.inputs}
+        kwargs_list = []
+        for point in points:
+            unknown = sorted(set(point) - set(declared))
+            if unknown:
+                raise ValueError(f"with_points: {unknown} are not inputs of this sweep ({sorted(declared)})")
+            kw = {}
+            for name, inp in declared.items():
+                v = point.get(name, inp.central)
+                if isinstance(inp, Uniform):
+                    v = float(v)
+                    slack = 1e-12 * (inp.high - inp.low)
+                    if not inp.low - slack <= v <= inp.high + slack:
+                        raise ValueError(f"with_points: {name} = {v!r} lies outside [{inp.low!r}, {inp.high!r}]")
+                elif v not in inp.options:
+                    raise ValueError(f"with_points: {name} = {v!r} is not one of {inp.options!r}")
+                kw[name] = _py(v)
+            kwargs_list.append(kw | self.fixed)
+        results = _evaluate(self.func, kwargs_list, processes=processes, scheduler=None)
+        rows = pd.DataFrame([{n: kw[n] for n in declared} | {o: r[o] for o in self.outputs}
+                             for kw, r in zip(kwargs_list, results, strict=True)])
+        frame = pd.concat([self.frame, rows], ignore_index=True)
+        for out in self.outputs:
+            if _is_number(frame[out]):
+                frame[out] = frame[out].astype(float)
+        return replace(self, frame=frame)
 
     def to_frame(self) -> pd.DataFrame:
         """The samples (inputs and outputs), one row each.
@@ -882,6 +948,46 @@ def one_at_a_time(inputs: Sequence[Uniform | Choice]) -> list[tuple[str, str, ob
         else:
             raise ValueError(f"one_at_a_time: {i!r} is neither a Uniform nor a Choice")
     return out
+
+
+def corners(inputs: Sequence[Uniform | Choice], names: Sequence[str]) -> list[dict]:
+    """The corners of the box of some declared inputs: every combination of their ends (or options).
+
+    A random sample of many inputs rarely visits a corner, where effects that need several inputs at once
+    (a loop near its stability limit, say) show; evaluating the corners of the few inputs that can combine so
+    (with :meth:`SweepResult.with_points`) lets the verdict count them.
+
+    Parameters
+    ----------
+    inputs : sequence of Uniform and Choice
+        The declared inputs.
+    names : sequence of str
+        The inputs to combine; the others stay central (left out of the points).
+
+    Returns
+    -------
+    list of dict
+        ``2^k`` points (a :class:`Choice` contributes its number of options instead of 2), input name -> value.
+
+    Raises
+    ------
+    ValueError
+        If a name is not among the inputs or repeats.
+
+    Examples
+    --------
+    >>> corners([Uniform("a", 0.0, 1.0, "range"), Choice("k", ("x", "y"), "demo"), Uniform("b", 2.0, 3.0, "r")],
+    ...         ["a", "k"])
+    [{'a': 0.0, 'k': 'x'}, {'a': 0.0, 'k': 'y'}, {'a': 1.0, 'k': 'x'}, {'a': 1.0, 'k': 'y'}]
+    """
+    declared = {i.name: i for i in inputs}
+    names = list(names)
+    unknown = [n for n in names if n not in declared]
+    if unknown or len(set(names)) != len(names):
+        raise ValueError(f"corners: names must be distinct inputs of {sorted(declared)}, got {names}")
+    ends = [(declared[n].low, declared[n].high) if isinstance(declared[n], Uniform) else tuple(declared[n].options)
+            for n in names]
+    return [dict(zip(names, combo, strict=True)) for combo in itertools.product(*ends)]
 
 
 def pushed_corner(swings: pd.DataFrame, inputs: Sequence[Uniform | Choice], output: str, goal: float,

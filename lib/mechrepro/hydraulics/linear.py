@@ -28,6 +28,7 @@ doi:10.5545/sv-jme.2018.5339, Eqs. (10)-(19), Table 1.
 from __future__ import annotations
 
 import math
+from collections.abc import Mapping
 from dataclasses import dataclass, replace
 
 import control
@@ -791,7 +792,8 @@ def comparison_frequencies(plant: LinearPlant, *, w_min: float = 0.01, w_max: fl
 
 
 def reduced_model_error(plant: LinearPlant, *, w_min: float = 0.01, w_max: float = 1e4, k_h: float | None = None,
-                        f_v: float | None = None, k_s: float | None = None, phase_limit: float | None = None) -> dict:
+                        f_v: float | None = None, k_s: float | None = None, phase_limit: float | None = None,
+                        printed: Mapping | None = None) -> dict:
     """How far Eq. (18) is from Eq. (16): the largest magnitude and phase differences over a band.
 
     Parameters
@@ -806,19 +808,25 @@ def reduced_model_error(plant: LinearPlant, *, w_min: float = 0.01, w_max: float
     phase_limit : float, optional
         A phase difference [deg]; the result then holds ``w_phase_limit``, the
         lowest frequency [rad/s] at which the difference exceeds it (``w_max`` if never).
+    printed : mapping, optional
+        A printed pair ``{"mag_db", "mag_tol", "phase_deg", "phase_tol"}`` [dB, deg] (values and half a unit of
+        their last digits); the result then holds ``pair_within``: both differences print as the pair at once.
 
     Returns
     -------
     dict
         ``mag_db`` [dB] and ``phase_deg`` [deg]: the largest differences
         (:func:`mechrepro.signal.steps.max_bode_difference`); ``w_phase_peak``
-        [rad/s]: where the phase differs most.
+        [rad/s]: where the phase differs most; ``np_per_rad`` [Np/rad]: the magnitude difference in nepers over
+        the phase difference in radians. The two models share their gains at zero and infinite frequency and
+        are minimum phase, so the logarithm and the angle of their ratio are a Hilbert pair (Bode's gain-phase
+        relation) and this ratio stays of order one.
 
     Raises
     ------
     ValueError
-        When ``plant`` is not a :class:`LinearPlant`, the band is not ``0 < w_min < w_max``, ``phase_limit`` is not positive,
-        or a replaced value breaks its :class:`LinearPlant` bound.
+        When ``plant`` is not a :class:`LinearPlant`, the band is not ``0 < w_min < w_max``, ``phase_limit`` is not
+        positive, a replaced value breaks its :class:`LinearPlant` bound, or ``printed`` lacks a key.
 
     References
     ----------
@@ -839,7 +847,14 @@ def reduced_model_error(plant: LinearPlant, *, w_min: float = 0.01, w_max: float
     mag, phase = max_bode_difference(full, red, w)
     ratio = np.asarray(control.frequency_response(red, w).complex).ravel() / \
         np.asarray(control.frequency_response(full, w).complex).ravel()
-    out = {"mag_db": mag, "phase_deg": phase, "w_phase_peak": float(w[np.argmax(np.abs(np.angle(ratio)))])}
+    out = {"mag_db": mag, "phase_deg": phase, "w_phase_peak": float(w[np.argmax(np.abs(np.angle(ratio)))]),
+           "np_per_rad": float(np.divide(mag * math.log(10) / 20, math.radians(phase))) if phase > 0 else math.inf}
+    if printed is not None:
+        missing = sorted({"mag_db", "mag_tol", "phase_deg", "phase_tol"} - set(printed))
+        if missing:
+            raise ValueError(f"printed lacks {missing}")
+        out["pair_within"] = bool(abs(mag - printed["mag_db"]) <= printed["mag_tol"]
+                                  and abs(phase - printed["phase_deg"]) <= printed["phase_tol"])
     if phase_limit is not None:
         over = np.abs(np.degrees(np.angle(ratio))) > float(positive("phase_limit", phase_limit))
         out["w_phase_limit"] = float(w[np.argmax(over)]) if over.any() else float(w[-1])
@@ -1223,7 +1238,7 @@ def table1_diagnosis(plant: LinearPlant, rows: dict, *, hydraulic: dict, mech_im
 
 
 def table1_study(plant: LinearPlant, k_hn: float, *, real_part: float, real_part_rounding: float = 0.0,
-                 k_h_rounding: float = 0.0, fractions=(1.0, 0.1, 0.01)) -> dict:
+                 k_h_rounding: float = 0.0, fractions=(1.0, 0.1, 0.01), printed_real_parts=None) -> dict:
     """Table 1 recomputed, with the unprinted friction calibrated on the first row's mechanical real part.
 
     Parameters
@@ -1238,6 +1253,9 @@ def table1_study(plant: LinearPlant, k_hn: float, *, real_part: float, real_part
         Relative rounding of ``K_Hn`` (for each column's ``_bound``, :func:`pole_table`).
     fractions : sequence of float
         The rows, as fractions of ``K_Hn``.
+    printed_real_parts : mapping, optional
+        Row label -> ``(printed real part, half a unit of its last digit)`` [1/s] of every row; when given, the
+        frictions whose Eq. (16) roots print as each row are intersected (``common_f_v``).
 
     Returns
     -------
@@ -1245,7 +1263,9 @@ def table1_study(plant: LinearPlant, k_hn: float, *, real_part: float, real_part
         ``rows``: label (the fraction as printed, e.g. ``"0.1"``) -> stiffness [N/m];
         ``calibration``: ``"eq16"`` / ``"eq18"`` -> :func:`calibrated_mechanical_poles`;
         ``poles``: :func:`pole_table` with the friction fitted on the roots of Eq. (16);
-        ``structure``: :func:`pole_structure` at that friction (Eq. 16's roots).
+        ``structure``: :func:`pole_structure` at that friction (Eq. 16's roots); with ``printed_real_parts``,
+        ``f_v_per_row``: label -> ``(lo, hi)`` frictions [N s/m] whose root prints as that row, and ``common_f_v``:
+        their intersection ``(lo, hi)`` (``lo > hi`` when no one friction gives every row).
 
     Raises
     ------
@@ -1273,6 +1293,18 @@ def table1_study(plant: LinearPlant, k_hn: float, *, real_part: float, real_part
     cal = {m: calibrated_mechanical_poles(p, list(rows.values()), real_part=real_part, rounding=real_part_rounding,
                                           model=m) for m in ("eq16", "eq18")}
     f_v = cal["eq16"]["f_v"]
-    return {"rows": rows, "calibration": cal,
-            "poles": pole_table(replace(p, f_v=f_v), list(rows.values()), k_h_rounding=k_h_rounding),
-            "structure": pole_structure(p, list(rows.values()), f_v=f_v, model="eq16")}
+    out = {"rows": rows, "calibration": cal,
+           "poles": pole_table(replace(p, f_v=f_v), list(rows.values()), k_h_rounding=k_h_rounding),
+           "structure": pole_structure(p, list(rows.values()), f_v=f_v, model="eq16")}
+    if printed_real_parts is not None:
+        missing = sorted(set(rows) - set(printed_real_parts))
+        if missing:
+            raise ValueError(f"printed_real_parts lacks the rows {missing}")
+        per_row = {}
+        for label, k_h in rows.items():
+            value, half = (float(x) for x in printed_real_parts[label])
+            ends = friction_for_mechanical_pole(p, [value - abs(half), value + abs(half)], model="eq16", k_h=k_h)
+            per_row[label] = (float(min(ends)), float(max(ends)))
+        out["f_v_per_row"] = per_row
+        out["common_f_v"] = (max(lo for lo, _ in per_row.values()), min(hi for _, hi in per_row.values()))
+    return out

@@ -636,7 +636,8 @@ def step_response_study(system: HydraulicSystem, scenario: ForceStepScenario, *,
                         k_s: float | None = None, f_c: float | None = None, window: float = 0.6,
                         dt: float = 1e-3, x_p0: float | None = None, k_vp: float | None = None,
                         omega_nv: float | None = None, xi_v: float | None = None, delay: float | None = None,
-                        pade_order: int = 2) -> dict:
+                        pade_order: int = 2, tube: tuple | None = None, tube_tolerance: float = 0.0,
+                        reading: str = "stated figures") -> dict:
     """The reference step of ``scenario`` alone, with friction and load stiffness replaced (for sweeps).
 
     Simulates from 0.05 s before the step to ``window`` after it (or to the
@@ -677,19 +678,31 @@ def step_response_study(system: HydraulicSystem, scenario: ForceStepScenario, *,
         approximant of order ``pade_order`` in series with ``G``.
     pade_order : int
         Order of that approximant.
+    tube : (control.LTI, control.LTI), optional
+        The upper and lower tracking limits ``B_U``, ``B_L`` (Eqs. 29-30) whose unit-step responses bound the
+        normalised force response in time, the specification as Sec. 4 defines it ("the force responses of the
+        system always fall within ... upper and lower limits").
+    tube_tolerance : float
+        How far outside the tube [% of the step] still counts as inside (>= 0; 0: "strictly").
+    reading : {"stated figures", "tube"}
+        What ``misses_specs`` tests: the overshoot and settling time the specifications state, or the tube
+        (needs ``tube``).
 
     Returns
     -------
     dict
-        ``overshoot`` [%], ``settling_time`` [s] (1 % band) and ``misses_specs``
-        (bool: the overshoot exceeds ``overshoot_max`` or the settling time lies
-        outside ``settling_range``).
+        ``overshoot`` [%], ``settling_time`` [s] (1 % band; NaN if the response does not settle within the
+        window), ``misses_specs`` (bool: under ``"stated figures"``, the overshoot exceeds ``overshoot_max`` or
+        the settling time lies outside ``settling_range``; under ``"tube"``, the response leaves the tube by more
+        than ``tube_tolerance``) and, with ``tube``, ``tube_excess`` [% of the step]: the largest excursion above
+        ``B_U`` or below ``B_L`` over the window (0 for a response inside it: all three start at 0).
 
     Raises
     ------
     ValueError
         When ``x_p0`` is not finite or not inside the stroke, ``delay`` is negative, ``window`` is not positive,
-        or :func:`simulate` rejects an input.
+        ``reading`` is unknown or ``"tube"`` without ``tube``, ``tube_tolerance`` is negative, or :func:`simulate`
+        rejects an input.
 
     References
     ----------
@@ -721,8 +734,22 @@ def step_response_study(system: HydraulicSystem, scenario: ForceStepScenario, *,
     if delay is not None and float(nonnegative("delay", delay)) > 0:
         controller = controller * control.tf(*control.pade(float(delay), int(pade_order)))
     lo, hi = (float(x) for x in settling_range)
+    if reading not in ("stated figures", "tube"):
+        raise ValueError(f"reading must be 'stated figures' or 'tube', got {reading!r}")
+    tol = float(nonnegative("tube_tolerance", tube_tolerance))
     t_end = min(scenario.step_time + float(positive("window", window)), scenario.disturbance_time)
     res = simulate(sys_, t_end, t_start=scenario.step_time - 0.05, reference=scenario.reference,
                    controller=controller, prefilter=prefilter, dt=dt, x_load=x0)
     m = step_metrics(res.t, res.F_e, t0=scenario.step_time, final=scenario.step_force, initial=0.0)
-    return {**m, "misses_specs": not bool(m["overshoot"] <= overshoot_max and lo <= m["settling_time"] <= hi)}
+    out = {**m, "misses_specs": not bool(m["overshoot"] <= overshoot_max and lo <= m["settling_time"] <= hi)}
+    if tube is not None:
+        after = res.t >= scenario.step_time
+        t_rel, y = res.t[after] - scenario.step_time, res.F_e[after] / scenario.step_force
+        upper, lower = (np.asarray(control.forced_response(b, t_rel, np.ones_like(t_rel)).outputs).ravel()
+                        for b in tube)
+        out["tube_excess"] = 100.0 * float(max(np.max(y - upper), np.max(lower - y)))
+        if reading == "tube":
+            out["misses_specs"] = bool(out["tube_excess"] > tol)
+    elif reading == "tube":
+        raise ValueError("reading 'tube' needs the tracking limits: give tube=(upper, lower)")
+    return out

@@ -900,7 +900,11 @@ def tracking_limits(transfer_functions: Mapping, *, overshoot_max: float, readin
         "its second-order part": ...}``; ``lower_no_overshoot`` (bool); ``relax``: ``reading ->
         values`` (for :func:`mechrepro.sweep.within_threshold_of`); ``zeta_upper`` [-], the damping
         of the upper limit's second-order part (NaN if it is not of second order), and
-        ``zeta_for_overshoot`` [-], the damping whose overshoot is ``overshoot_max``.
+        ``zeta_for_overshoot`` [-], the damping whose overshoot is ``overshoot_max``; ``summary``: the numbers
+        flat, for quoting: ``<limit>_Overshoot`` [%] and ``<limit>_SettlingTime`` [s] of each limit,
+        ``relax_step_upper``/``_lower`` (largest step difference [% of the step]), ``relax_os_upper``,
+        ``relax_ts_upper``, ``relax_os_lower``, ``relax_ts_lower`` (relative changes of the stated figures [%])
+        and the two damping ratios.
 
     Raises
     ------
@@ -939,12 +943,17 @@ def tracking_limits(transfer_functions: Mapping, *, overshoot_max: float, readin
 
     den = np.ravel(control.tfdata(tf["tr_upper_2nd"])[1][0][0])
     log_os = math.log(overshoot_max / 100.0) if overshoot_max > 0 else -math.inf
+    relax = {readings[0]: [max_step_difference(tf[f"tr_{n}_2nd"], tf[f"tr_{n}"], t) for n in ("upper", "lower")],
+             readings[1]: [x for n in ("upper", "lower")
+                           for x in step_figure_changes(info, f"tr_{n}_2nd", f"tr_{n}").values()]}
+    zeta = {"zeta_upper": float(den[1] / (2 * math.sqrt(den[2] * den[0]))) if den.size == 3 else math.nan,
+            "zeta_for_overshoot": -log_os / math.hypot(math.pi, log_os) if math.isfinite(log_os) else 1.0}
+    summary = {f"{row}_{col}": float(info.loc[row, col]) for row in info.index for col in ("Overshoot", "SettlingTime")}
+    summary |= {f"relax_step_{n}": 100.0 * v for n, v in zip(("upper", "lower"), relax[readings[0]], strict=True)}
+    summary |= {f"relax_{k}": 100.0 * v for k, v in zip(("os_upper", "ts_upper", "os_lower", "ts_lower"),
+                                                         relax[readings[1]], strict=True)}
     return {"info": info, "upper_settling": both(("upper", "SettlingTime")),
             "lower_settling": both(("lower", "SettlingTime")),
             "upper_overshoot_within": both(("upper", "Overshoot"), lambda x: bool(x <= overshoot_max)),
             "lower_no_overshoot": bool(info.loc["tr_lower", "Overshoot"] < 1e-9),
-            "relax": {readings[0]: [max_step_difference(tf[f"tr_{n}_2nd"], tf[f"tr_{n}"], t) for n in ("upper", "lower")],
-                      readings[1]: [x for n in ("upper", "lower")
-                                    for x in step_figure_changes(info, f"tr_{n}_2nd", f"tr_{n}").values()]},
-            "zeta_upper": float(den[1] / (2 * math.sqrt(den[2] * den[0]))) if den.size == 3 else math.nan,
-            "zeta_for_overshoot": -log_os / math.hypot(math.pi, log_os) if math.isfinite(log_os) else 1.0}
+            "relax": relax, **zeta, "summary": summary | zeta}
