@@ -25,7 +25,7 @@ import re
 from .claims import EVIDENCE, EVIDENCE_LABELS, evidence_class, evidence_counts, first_sentence, parse_printed
 
 __all__ = ["BADGE_COLOURS", "claim_anchor", "claims_table_html", "format_like", "pretty_printed", "record_evidence",
-           "verdict_html"]
+           "shown_value", "verdict_html"]
 
 #: colours of the evidence classes (badges, scoreboard chart)
 BADGE_COLOURS = {
@@ -265,7 +265,7 @@ def claims_table_html(records: list[dict], paper: str) -> str:
             details.append(f"<p class='mr-meta'><strong>{html.escape(rec['reason'])}</strong></p>")
         if rec.get("robustness"):
             details.append(f"<p class='mr-meta'>{_robustness_text(rec['robustness'])}</p>")
-        ours = format_like(rec["published"], rec.get("reproduced"))
+        ours = format_like(rec["published"], shown_value(rec))
         out.append(
             f'<tr id="{claim_anchor(paper, rec["id"])}" class="mr-row mr-ev-{ev}">'
             f'<td class="mr-id"><a href="#{claim_anchor(paper, rec["id"])}">{html.escape(rec["id"])}</a></td>'
@@ -276,6 +276,34 @@ def claims_table_html(records: list[dict], paper: str) -> str:
         )
     out.append("</tbody></table></div></div>")
     return "".join(out)
+
+
+def shown_value(rec: dict):
+    """The value a claim's "ours" column shows: the value of the reading that reproduces it, if one does.
+
+    A claim checked under several readings is reproduced when one of them matches; showing the central value
+    beside a "reproduced" badge would look wrong, so the reproducing reading's value is shown (the row's details
+    name the reading and list the others).
+
+    Parameters
+    ----------
+    rec : dict
+        A claim record of the JSON report.
+
+    Returns
+    -------
+    object
+        ``rec["readings"][rec["reading"]]`` when that exists, else ``rec["reproduced"]``.
+
+    Examples
+    --------
+    >>> shown_value({"reproduced": 1.37, "readings": {"a": 1.37, "b": 1.52}, "reading": "b"})
+    1.52
+    >>> shown_value({"reproduced": 2.0})
+    2.0
+    """
+    readings, reading = rec.get("readings") or {}, rec.get("reading")
+    return readings[reading] if reading and reading in readings else rec.get("reproduced")
 
 
 def verdict_html(records: list[dict], paper: str, title: str, diagnoses_href: str | None = None) -> str:
@@ -340,7 +368,7 @@ def verdict_html(records: list[dict], paper: str, title: str, diagnoses_href: st
         for r in findings:
             ev = record_evidence(r)
             why = f"FAILED: {r.get('reason', '')}" if ev == "FAILED" else first_sentence(r.get("note", ""))
-            ours = format_like(r["published"], r.get("reproduced"))
+            ours = format_like(r["published"], shown_value(r))
             rng = ""
             rob = r.get("robustness") or {}
             if "range" in rob:

@@ -195,7 +195,8 @@ def headline_markdown(reports: dict[str, list[dict]]) -> str:
             distinct[k] += v
     n = sum(t.values())
     checkable = n - t["unavailable"] - t["calibration"]
-    text = (f"So far {len(reports)} of the seven papers are reproduced here, with {n} published claims in all. "
+    papers = "all seven papers are" if len(reports) == 7 else f"{len(reports)} of the seven papers are"
+    text = (f"So far {papers} reproduced here, with {n} published claims in all. "
             f"Of the {checkable} that can be recomputed"
             + (f" (not counting {t['calibration']} to which a model constant was fitted)" if t["calibration"] else "")
             + f", **{t['reproduced']} are reproduced**; "
@@ -209,6 +210,11 @@ def headline_markdown(reports: dict[str, list[dict]]) -> str:
     if t["FAILED"]:
         text += f"; **{t['FAILED']} FAILED**"
     return text + ". The {doc}`scoreboard <scoreboard>` has the details."
+
+
+def _count(n: int, noun: str) -> str:
+    """``n`` and the noun, plural unless ``n`` is 1 (``1 contradiction``, ``0 contradictions``)."""
+    return f"{n} {noun}" if n == 1 else f"{n} {noun}s"
 
 
 def rerun_markdown(paper: str, notebook: Path) -> str:
@@ -309,9 +315,11 @@ def papers_markdown(papers_csv: Path, reports: dict[str, list[dict]]) -> str:
             if slug in reports:
                 c = evidence_counts(reports[slug])
                 n = len(reports[slug])
-                verdict = (f"{{doc}}`notebook <../notebooks/{slug}>`: {c['reproduced']} of {n - c['unavailable']} "
-                           f"checkable claims reproduced, {c['contradiction']} contradictions of the paper's own "
-                           f"numbers, {c['disagreement']} robust disagreements of our reconstruction, "
+                fitted = f" ({_count(c['calibration'], 'calibration target')} apart)" if c["calibration"] else ""
+                verdict = (f"{{doc}}`notebook <../notebooks/{slug}>`: {c['reproduced']} of "
+                           f"{n - c['unavailable'] - c['calibration']} checkable claims reproduced{fitted}, "
+                           f"{_count(c['contradiction'], 'contradiction')} of the paper's own numbers, "
+                           f"{_count(c['disagreement'], 'robust disagreement')} of our reconstruction, "
                            f"{c['inconclusive']} inconclusive")
             else:
                 verdict = "not reproduced yet"
