@@ -531,3 +531,11 @@ def test_spec_bound_refuses_unknown_options():
     qft.spec_bound(tpl, qft.Spec("stability", 1.2), mag_step=0.5)  # a tracking option: accepted, not needed
     with pytest.raises(ValueError, match="mag_stpe"):
         qft.spec_bound(tpl, qft.Spec("stability", 1.2), mag_stpe=0.5)
+
+
+def test_nichols_m_circle_labels_are_rounded():
+    """python-control labels M-circles with the full repr of each value; the chart shows three figures."""
+    matplotlib.use("Agg")
+    ax = qft.plot_nichols(mcircles=(20 * np.log10(1.3),))
+    labels = [t.get_text() for t in ax.texts]
+    assert "2.28 dB" in labels and not any("2.2786" in t for t in labels)

@@ -138,11 +138,13 @@ def plot_nichols(tpl: Templates | None = None, bounds: Bounds | None = None, loo
     if ax is None:
         ax = _figure((8, 6)).add_subplot()
     if len(mcircles):
-        _, phase_lines, _, _ = control.nichols_grid(cl_mags=np.asarray(mcircles, float),
-                                                              cl_phases=np.array([-359.75, -0.25]), ax=ax,
-                                                              label_cl_phases=False)
+        mags = np.asarray(mcircles, float)
+        _, phase_lines, mag_labels, _ = control.nichols_grid(cl_mags=mags, cl_phases=np.array([-359.75, -0.25]),
+                                                             ax=ax, label_cl_phases=False)
         for line in phase_lines:
             line.remove()
+        for text, m in zip(mag_labels, mags, strict=False):  # control labels with the full repr of each value
+            text.set_text(f"{m:.3g} dB")
     freqs = []
     if bounds is not None:
         freqs += bounds.omega.tolist()
