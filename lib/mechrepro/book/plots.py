@@ -101,6 +101,10 @@ def robustness_chart(claims: Claims, ids=None, ax=None):
             frac = float(c.robustness.fraction)
             share = frac if target else 1.0 - frac
             a.barh(y, share, color=_COLOURS.get(c.status, "grey"), alpha=0.6)
+            if share == 0.0:  # an empty bar would hide the row: mark the zero
+                a.plot(0.0, y, "|", color=_COLOURS.get(c.status, "grey"), ms=14, mew=3, clip_on=False)
+                a.annotate("holds in no sample", (0.0, y), xytext=(8, 0), textcoords="offset points", va="center",
+                           fontsize=8, color=_COLOURS.get(c.status, "grey"))
         a.set_xlim(0, 1)
         a.set_yticks(range(len(predicates)), [c.id for c in predicates], fontsize=8)
         a.invert_yaxis()
