@@ -9,11 +9,91 @@ inline script is repeated the same way). This extension drops repeated
 script entries from each page's context: every script is included
 once, in its first position. The site's browser test
 (``tests/test_site.py``) fails on any console error, so it keeps this honest.
+
+It also writes numbers in E notation in the prose (``1.520e+07``, as a glued
+value formatted with ``:.3e`` comes out) as a reader expects them,
+``1.520×10⁷`` (:func:`times_ten`); code, literals, maths and raw HTML are left
+alone.
 """
 
 from __future__ import annotations
 
-__all__ = ["dedupe_scripts", "setup"]
+import re
+
+__all__ = ["dedupe_scripts", "setup", "times_ten", "times_ten_in_prose"]
+
+_E_NUMBER = re.compile(r"(?<![\w.])(-?\d+(?:\.\d+)?)[eE]([+-]?)0*(\d+)(?![\w.])")
+_SUPERSCRIPT = str.maketrans("0123456789-", "⁰¹²³⁴⁵⁶⁷⁸⁹⁻")
+
+
+def times_ten(text: str) -> str:
+    """``text`` with each number in E notation written as a power of ten.
+
+    Parameters
+    ----------
+    text : str
+        Prose.
+
+    Returns
+    -------
+    str
+        The same text, ``1.520e+07`` as ``1.520×10⁷`` and ``2.5e-4`` as ``2.5×10⁻⁴``; a mantissa of exactly 1
+        written ``1e4`` becomes ``10⁴``; words such as ``e5`` or ``x1e5y`` are left alone.
+
+    Examples
+    --------
+    >>> times_ten("K_H = 1.520e+07 N/m, Kp = 2.729e-04 V/N, up to 1e4 rad/s")
+    'K_H = 1.520×10⁷ N/m, Kp = 2.729×10⁻⁴ V/N, up to 10⁴ rad/s'
+    >>> times_ten("a 3e0 gain, item e5, version 1.2")
+    'a 3×10⁰ gain, item e5, version 1.2'
+    """
+    def power(m: re.Match) -> str:
+        mantissa, sign, exponent = m.group(1), m.group(2), m.group(3)
+        sup = ((sign if sign == "-" else "") + exponent).translate(_SUPERSCRIPT)
+        return f"10{sup}" if mantissa == "1" else f"{mantissa}×10{sup}"
+
+    return _E_NUMBER.sub(power, text)
+
+
+def times_ten_in_prose(app, doctree, docname) -> None:
+    """Apply :func:`times_ten` to the text of a resolved page, outside code, literals, maths and raw HTML.
+
+    A handler of Sphinx's ``doctree-resolved`` event.
+
+    Parameters
+    ----------
+    app : sphinx.application.Sphinx or None
+        The application (unused).
+    doctree : docutils.nodes.document
+        The page; its text nodes are replaced in place.
+    docname : str
+        The page's name (unused).
+
+    Examples
+    --------
+    >>> from docutils import nodes
+    >>> doc = nodes.paragraph("", "", nodes.Text("K_H = 1.5e+07 N/m, "), nodes.literal("", "x = 1e4"))
+    >>> times_ten_in_prose(None, doc, "page")
+    >>> doc.astext()
+    'K_H = 1.5×10⁷ N/m, x = 1e4'
+    """
+    from docutils import nodes
+
+    skip = (nodes.literal, nodes.literal_block, nodes.raw, nodes.math, nodes.math_block, nodes.comment,
+            nodes.FixedTextElement)
+    for text in list(doctree.findall(nodes.Text)):
+        parent = text.parent
+        if parent is None or isinstance(parent, skip) or any(isinstance(a, skip) for a in _ancestors(parent)):
+            continue
+        new = times_ten(str(text))
+        if new != str(text):
+            parent.replace(text, nodes.Text(new))
+
+
+def _ancestors(node):
+    while node.parent is not None:
+        node = node.parent
+        yield node
 
 
 def _key(script) -> tuple:
@@ -68,7 +148,8 @@ def setup(app):
     Parameters
     ----------
     app : sphinx.application.Sphinx
-        The application; :func:`dedupe_scripts` is connected to its ``html-page-context`` event.
+        The application; :func:`dedupe_scripts` is connected to its ``html-page-context`` event and
+        :func:`times_ten_in_prose` to its ``doctree-resolved`` event.
 
     Returns
     -------
@@ -76,4 +157,5 @@ def setup(app):
         The extension's metadata: safe for parallel reading and writing.
     """
     app.connect("html-page-context", dedupe_scripts, priority=900)
+    app.connect("doctree-resolved", times_ten_in_prose)
     return {"parallel_read_safe": True, "parallel_write_safe": True}
