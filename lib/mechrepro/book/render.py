@@ -25,7 +25,7 @@ import re
 from .claims import EVIDENCE, EVIDENCE_LABELS, evidence_class, evidence_counts, first_sentence, parse_printed
 
 __all__ = ["BADGE_COLOURS", "claim_anchor", "claims_table_html", "format_like", "pretty_printed", "record_evidence",
-           "shown_value", "verdict_html"]
+           "shown_value", "times_ten", "verdict_html"]
 
 #: colours of the evidence classes (badges, scoreboard chart)
 BADGE_COLOURS = {
@@ -104,6 +104,38 @@ def claim_anchor(paper: str, cid: str) -> str:
 
 _SUP = str.maketrans("0123456789-", "⁰¹²³⁴⁵⁶⁷⁸⁹⁻")
 _FROM_SUP = str.maketrans("⁰¹²³⁴⁵⁶⁷⁸⁹⁻", "0123456789-")
+
+
+_E_NUMBER = re.compile(r"(?<![\w.])(-?\d+(?:\.\d+)?)[eE]([+-]?)0*(\d+)(?![\w.])")
+
+
+def times_ten(text: str) -> str:
+    """``text`` with each number in E notation written as a power of ten.
+
+    Parameters
+    ----------
+    text : str
+        Prose.
+
+    Returns
+    -------
+    str
+        The same text, ``1.520e+07`` as ``1.520×10⁷`` and ``2.5e-4`` as ``2.5×10⁻⁴``; a mantissa of exactly 1
+        written ``1e4`` becomes ``10⁴``; words such as ``e5`` or ``x1e5y`` are left alone.
+
+    Examples
+    --------
+    >>> times_ten("K_H = 1.520e+07 N/m, Kp = 2.729e-04 V/N, up to 1e4 rad/s")
+    'K_H = 1.520×10⁷ N/m, Kp = 2.729×10⁻⁴ V/N, up to 10⁴ rad/s'
+    >>> times_ten("a 3e0 gain, item e5, version 1.2")
+    'a 3×10⁰ gain, item e5, version 1.2'
+    """
+    def power(m: re.Match) -> str:
+        mantissa, sign, exponent = m.group(1), m.group(2), m.group(3)
+        sup = ((sign if sign == "-" else "") + exponent).translate(_SUP)
+        return f"10{sup}" if mantissa == "1" else f"{mantissa}×10{sup}"
+
+    return _E_NUMBER.sub(power, text)
 
 
 def format_like(published: str, value) -> str:

@@ -12,51 +12,19 @@ once, in its first position. The site's browser test
 
 It also writes numbers in E notation in the prose (``1.520e+07``, as a glued
 value formatted with ``:.3e`` comes out) as a reader expects them,
-``1.520×10⁷`` (:func:`times_ten`); code, literals, maths and raw HTML are left
+``1.520×10⁷`` (:func:`mechrepro.book.render.times_ten`); code, literals, maths and raw HTML are left
 alone.
 """
 
 from __future__ import annotations
 
-import re
+from .render import times_ten
 
-__all__ = ["dedupe_scripts", "setup", "times_ten", "times_ten_in_prose"]
-
-_E_NUMBER = re.compile(r"(?<![\w.])(-?\d+(?:\.\d+)?)[eE]([+-]?)0*(\d+)(?![\w.])")
-_SUPERSCRIPT = str.maketrans("0123456789-", "⁰¹²³⁴⁵⁶⁷⁸⁹⁻")
-
-
-def times_ten(text: str) -> str:
-    """``text`` with each number in E notation written as a power of ten.
-
-    Parameters
-    ----------
-    text : str
-        Prose.
-
-    Returns
-    -------
-    str
-        The same text, ``1.520e+07`` as ``1.520×10⁷`` and ``2.5e-4`` as ``2.5×10⁻⁴``; a mantissa of exactly 1
-        written ``1e4`` becomes ``10⁴``; words such as ``e5`` or ``x1e5y`` are left alone.
-
-    Examples
-    --------
-    >>> times_ten("K_H = 1.520e+07 N/m, Kp = 2.729e-04 V/N, up to 1e4 rad/s")
-    'K_H = 1.520×10⁷ N/m, Kp = 2.729×10⁻⁴ V/N, up to 10⁴ rad/s'
-    >>> times_ten("a 3e0 gain, item e5, version 1.2")
-    'a 3×10⁰ gain, item e5, version 1.2'
-    """
-    def power(m: re.Match) -> str:
-        mantissa, sign, exponent = m.group(1), m.group(2), m.group(3)
-        sup = ((sign if sign == "-" else "") + exponent).translate(_SUPERSCRIPT)
-        return f"10{sup}" if mantissa == "1" else f"{mantissa}×10{sup}"
-
-    return _E_NUMBER.sub(power, text)
+__all__ = ["dedupe_scripts", "setup", "times_ten_in_prose"]
 
 
 def times_ten_in_prose(app, doctree, docname) -> None:
-    """Apply :func:`times_ten` to the text of a resolved page, outside code, literals, maths and raw HTML.
+    """Apply :func:`~mechrepro.book.render.times_ten` to a resolved page, outside code, literals, maths and raw HTML.
 
     A handler of Sphinx's ``doctree-resolved`` event.
 
