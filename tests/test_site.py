@@ -223,6 +223,28 @@ def test_every_scoreboard_link_lands_on_a_claim_row(server, browser):
     assert not missing, f"scoreboard links that do not land on a claim row: {missing[:5]}"
 
 
+def test_a_tapped_term_shows_its_definition_on_a_phone(server, browser):
+    """A phone has no hover: the first tap on a glossary term shows its definition on the screen."""
+    context = browser.new_context(viewport={"width": 390, "height": 844}, is_mobile=True, has_touch=True)
+    page = context.new_page()
+    page.goto(f"{server}/notebooks/{PAPER_SLUGS[0]}.html", wait_until="networkidle")
+    term = page.locator("a.mr-term:visible").first
+    definition = term.get_attribute("title")
+    assert definition, "the first glossary term of the page has no definition"
+    url = page.url
+    term.tap()
+    box = page.locator(".mr-term-box")
+    box.wait_for(state="visible", timeout=5000)
+    assert page.url == url, "the first tap left the page instead of showing the definition"
+    assert box.locator("p").inner_text() == definition
+    rect = box.bounding_box()
+    assert rect["x"] >= 0 and rect["x"] + rect["width"] <= 390 and rect["y"] + rect["height"] <= 844, rect
+    assert "glossary.html#term-" in box.locator("a").get_attribute("href")
+    page.locator("main h1:visible").first.tap()
+    assert box.count() == 0, "a tap elsewhere does not close the definition"
+    context.close()
+
+
 def test_the_archive_holds_what_a_rerun_needs():
     import tarfile
 
