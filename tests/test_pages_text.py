@@ -57,3 +57,14 @@ def test_one_vocabulary():
     for k in EVIDENCE:
         one, _ = EVIDENCE_SHORT[k]
         assert one in GLOSSARY or one == "FAILED" or one in ("reproduced",), f"{one!r} is not in the glossary"
+
+
+def test_a_calibration_targets_finding_names_its_fit_not_a_sweep_of_itself():
+    """A target the fit is made to match has a degenerate swept range; its verdict rests on the fit's plausibility."""
+    rec = {"id": "t", "status": "discrepancy", "basis": "reconstruction", "published": "3.6", "reproduced": 3.6,
+           "quantity": "peak power", "unit": "kW", "source": "Sec. 3", "note": "Calibration target.", "share": 0.0,
+           "robustness": {"central": 3.6, "range": [3.6, 3.6]},
+           "calibration": {"name": "f", "quantity": "friction", "unit": "kPa", "low": 50.0, "high": 200.0,
+                           "fits": [260.0, 700.0], "share": 0.0, "samples": 3}}
+    box = verdict_html([rec], "99-demo", "Verdict")
+    assert "swept 3.6 to 3.6" not in box and "260 to 700 kPa" in box, box

@@ -722,10 +722,12 @@ def verdict_html(records: list[dict], paper: str, title: str, diagnoses_href: st
             why = f"FAILED: {r.get('reason', '')}" if ev == "FAILED" else first_sentence(r.get("note", ""))
             extra = ""
             rob = r.get("robustness") or {}
-            if "range" in rob:
+            if r.get("calibration"):  # the comparison names the fit and its plausible range: the verdict's basis
+                pass
+            elif "range" in rob:
                 lo, hi = (format_like(r["published"], v) for v in rob["range"])
                 extra = f" (swept {lo} to {hi}{_unit_text(r)})"
-            if r.get("share") is not None:
+            if r.get("share") is not None and not r.get("calibration"):
                 extra += f", reproduced {box_phrase(r['share'])}"
             head = f"{r['quantity']} ({r.get('source', '')}): {finding_comparison(r)}{extra}"
             note = r.get("note", "")
