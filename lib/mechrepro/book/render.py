@@ -635,7 +635,9 @@ def bottom_line(records: list[dict], conclusions: list[dict] | None = None) -> l
     if shares:
         median = shares[len(shares) // 2] if len(shares) % 2 else 0.5 * (shares[len(shares) // 2 - 1]
                                                                          + shares[len(shares) // 2])
-        sure += f", which reproduce, at the median, {box_phrase(median)}"
+        rows = "the one swept claim reproduces" if len(shares) == 1 else (
+            f"of the {len(shares)} swept claims the median one reproduces")
+        sure += f"; {rows} {box_phrase(median)}"
     implausible = [r["calibration"] for r in records if r.get("calibration") and
                    r["calibration"].get("share") is not None and r["calibration"]["share"] < 0.5]
     seen = set()
