@@ -68,3 +68,12 @@ def test_a_calibration_targets_finding_names_its_fit_not_a_sweep_of_itself():
                            "fits": [260.0, 700.0], "share": 0.0, "samples": 3}}
     box = verdict_html([rec], "99-demo", "Verdict")
     assert "swept 3.6 to 3.6" not in box and "260 to 700 kPa" in box, box
+
+
+def test_a_findings_more_holds_only_what_its_line_does_not_say():
+    rec = {"id": "t", "status": "discrepancy", "basis": "printed", "published": "1.0", "reproduced": 2.0,
+           "quantity": "q", "unit": "m", "source": "Table 1", "note": "Eq. 3 gives 2.0. The input is rounded."}
+    box = verdict_html([rec], "99-demo", "Verdict")
+    line = box[box.index('<ul class="mr-findings">'):]
+    assert line.count("Eq. 3 gives 2.0.") == 1 and "<p>The input is rounded.</p>" in line, line
+    assert "of 1 checkable claim, 1 rests on" in box

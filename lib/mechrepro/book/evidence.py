@@ -538,7 +538,9 @@ GLOSSARY = {
                      "the paper, whatever our model.",
     "robust disagreement": "Our reconstruction misses the printed value at every point of the plausible box, and a "
                            "targeted search failed too: a finding about our model of what the paper leaves out.",
-    "inconclusive": "Some plausible point reproduces the printed value, but less than half of the box does.",
+    "inconclusive": "Less than half of the plausible box reproduces the printed value, but some point does (a "
+                    "sampled point, or only one the targeted search or the box's edges reach), or no targeted "
+                    "search was made.",
     "unavailable": "The inputs are not published (a figure's curve, a measured series), so nothing is computed.",
     "calibration target": "A printed value a model constant was fitted to: matching it is no evidence, and a fit "
                           "outside the constant's plausible range is itself a finding.",

@@ -630,8 +630,10 @@ def bottom_line(records: list[dict], conclusions: list[dict] | None = None) -> l
     checkable = [r for r in counted if r["status"] != "unavailable" and record_evidence(r) != "calibration"]
     exact = sum(r.get("basis") in ("printed", "equations") for r in checkable)
     shares = sorted(r["share"] for r in checkable if r.get("share") is not None)
-    sure = (f"How sure: of {len(checkable)} checkable claims, {exact} rest on the paper's printed numbers or its "
-            f"equations alone and {len(checkable) - exact} on a reconstruction of what it leaves out")
+    n = len(checkable)
+    sure = (f"How sure: of {n} checkable claim{'' if n == 1 else 's'}, {exact} rest{'s' if exact == 1 else ''} on "
+            f"the paper's printed numbers or its equations alone and {n - exact} on a reconstruction of what it "
+            "leaves out")
     if shares:
         median = shares[len(shares) // 2] if len(shares) % 2 else 0.5 * (shares[len(shares) // 2 - 1]
                                                                          + shares[len(shares) // 2])
@@ -731,10 +733,13 @@ def verdict_html(records: list[dict], paper: str, title: str, diagnoses_href: st
                 extra = f" (swept {lo} to {hi}{_unit_text(r)})"
             if r.get("share") is not None and not r.get("calibration"):
                 extra += f", reproduced {box_phrase(r['share'])}"
+                if r["share"] == 0 and rob.get("reachable"):  # why such a row is inconclusive, not a disagreement
+                    extra += ", though the computed values span the printed value"
             head = f"{r['quantity']} ({r.get('source', '')}): {finding_comparison(r)}{extra}"
-            note = r.get("note", "")
-            more = (f"<details><summary>more</summary><p>{html.escape(note)}</p></details>"
-                    if note and note.strip() != why.strip() else "")
+            note = " ".join(r.get("note", "").split())
+            rest = note[len(why):].strip() if note.startswith(why) else note  # only what the line does not say
+            more = (f"<details><summary>more</summary><p>{html.escape(rest)}</p></details>"
+                    if rest and note != why.strip() else "")
             body.append(f'<li>{_badge(ev)} <a href="#{claim_anchor(paper, r["id"])}">{html.escape(head)}</a>: '
                         f"{html.escape(why)}{more}</li>")
         body.append("</ul></details>" if len(findings) > FINDINGS_SHOWN + 1 else "</ul>")
