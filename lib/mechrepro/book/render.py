@@ -407,17 +407,20 @@ def verdict_title(records: list[dict]) -> str:
     Examples
     --------
     >>> verdict_title([{"status": "reproduced"}, {"status": "unavailable"}])
-    'Verdict: 1 of 1 checkable claim reproduced (2 claims in all)'
+    'Verdict: 1 of 1 checkable claim reproduced (2 claims: 1 checkable, 1 unavailable)'
     """
     ev = evidence_counts(records)
     counted = sum(1 for r in records if not r.get("same_as"))
     checkable = counted - ev["unavailable"] - ev["calibration"]
-    fitted = f", {ev['calibration']} used for calibration" if ev["calibration"] else ""
+    parts = [f"{checkable} checkable"] + [f"{ev[k]} {evidence_label(k, ev[k])}" for k in ("calibration", "unavailable")
+                                          if ev[k]]
     repeats = len(records) - counted
-    again = f", {repeats} repeating another row's evidence" if repeats else ""
+    again = (f"; {repeats} further table row{'s' if repeats > 1 else ''} repeat{'' if repeats > 1 else 's'} a "
+             "claim and count with it") if repeats else ""
     noun = "claim" if checkable == 1 else "claims"
-    return (f"Verdict: {ev['reproduced']} of {checkable} checkable {noun} reproduced "
-            f"({counted} claims in all{fitted}{again})")
+    whole = ((f"all {counted} claims checkable" if counted > 1 else "1 claim") if len(parts) == 1 else
+             f"{counted} claim{'' if counted == 1 else 's'}: {', '.join(parts)}")
+    return f"Verdict: {ev['reproduced']} of {checkable} checkable {noun} reproduced ({whole}{again})"
 
 
 _TERM_OF = {"robust disagreement": "robust disagreement", "contradiction": "contradiction",
