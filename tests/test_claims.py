@@ -189,8 +189,8 @@ def test_verdict_counts_and_lists_discrepancies(tmp_path):
                         "checkable claims reproduced")
     assert '<a href="#discrepancies-99-test">diagnoses</a>' in v
     assert '<a href="#claim-99-test-b">q (Table 2): printed 2.5, ours 2.70</a>: Eq. (3) gives 2.7.<details>' in v
-    # the first sentence on the line, the whole note one click away; singular for one
-    assert "<summary>more</summary><p>Eq. (3) gives 2.7. Details follow.</p>" in v
+    # the first sentence on the line, the rest of the note one click away; singular for one
+    assert "<summary>more</summary><p>Details follow.</p>" in v
     assert "<strong>1</strong> <a class=\"mr-term\"" in v and "contradiction in the paper&#x27;s own numbers" in v
     assert v.rstrip().endswith("</div>")
 
