@@ -45,3 +45,26 @@ def test_robustness_chart_draws_swept_claims(tmp_path):
     assert len(fig.axes) == 1  # one bar per swept claim: its share of the plausible box
     assert [t.get_text() for t in fig.axes[0].get_yticklabels()] == ["q (Fig. 6)", "q (Sec. 3)"]
     assert [round(p.get_width(), 2) for p in fig.axes[0].patches] == [0.0, 0.25]
+
+
+def test_robustness_chart_names_evidence_classes_and_keeps_labels_apart(tmp_path):
+    import matplotlib
+
+    matplotlib.use("Agg")
+    from mechrepro.book.claims import Claims, Robustness
+    from mechrepro.book.plots import robustness_chart
+
+    long = "energy efficiency at an exhaust passage diameter of"
+    path = tmp_path / "claims.csv"
+    path.write_text("id,quantity,published,unit,source,tolerance,basis,expect,note,passage\n"
+                    f"a,{long} 20 mm,0.016,-,Fig. 10,,reconstruction,discrepancy,not printed\n"
+                    f"b,{long} 30 mm,0.016,-,Fig. 10,,reconstruction,discrepancy,not printed\n")
+    c = Claims("99-test", path, None)
+    for cid in "ab":
+        c.check(cid, 0.0176, robustness=Robustness({"lam": [0.05, 0.2, "why"]}, 3, 0.0176, range=(0.017, 0.019),
+                                                   values=(0.017, 0.019, 0.0176), search={"method": "swings"}))
+    ax = robustness_chart(c).axes[0]
+    labels = [t.get_text() for t in ax.get_yticklabels()]
+    assert len(set(labels)) == 2 and labels[0].endswith("20 mm (Fig. 10)"), labels
+    assert [t.get_text() for t in ax.get_legend().get_texts()] == ["robust disagreement"]
+    assert any("nor the targeted search" in t.get_text() for t in ax.texts)

@@ -9,16 +9,31 @@ and each robust disagreement.
 from __future__ import annotations
 
 from .claims import Claims
+from .evidence import EVIDENCE_SHORT
 
 __all__ = ["robustness_chart"]
 
-_COLOURS = {"reproduced": "#2e7d32", "inconclusive": "#1f5fa8", "discrepancy": "#b26a00", "FAILED": "#c62828"}
+#: one colour per evidence class (as the verdict box's chips), named as the glossary names them
+_COLOURS = {"reproduced": "#2e7d32", "inconclusive": "#1f5fa8", "contradiction": "#b3261e", "disagreement": "#b26a00",
+            "calibration": "#6a1b9a", "FAILED": "#c62828"}
 
 
-def _label(c, width: int = 46) -> str:
-    """A claim's quantity in words, shortened, with its source: the chart names claims as the text does."""
-    q = c.quantity if len(c.quantity) <= width else c.quantity[: width - 1].rstrip() + "…"
+def _label(c, width: int = 52, head: int | None = None) -> str:
+    """A claim's quantity in words, shortened (keeping its first ``head`` characters and its end), with its source."""
+    q = c.quantity
+    if len(q) > width:
+        q = (q[: width - 1].rstrip() + "…" if head is None else
+             q[:head].rstrip() + "…" + q[len(q) - (width - head - 1):].lstrip())
     return f"{q} ({c.source.split(';')[0]})"
+
+
+def _labels(chosen) -> list[str]:
+    """Distinct labels: where two shortened quantities read the same, their ends are shown instead."""
+    labels = [_label(c) for c in chosen]
+    for k, c in enumerate(chosen):
+        if labels.count(labels[k]) > 1:
+            labels[k] = _label(c, head=18)
+    return labels
 
 
 def robustness_chart(claims: Claims, ids=None, ax=None):
@@ -73,19 +88,21 @@ def robustness_chart(claims: Claims, ids=None, ax=None):
     else:
         fig = ax.figure
     for y, c in enumerate(chosen):
-        colour = _COLOURS.get(c.status, "grey")
+        colour = _COLOURS.get(c.evidence, "grey")
         ax.barh(y, c.share, color=colour, alpha=0.65)
         if c.share == 0.0:  # an empty bar would hide the row: mark the zero
             ax.plot(0.0, y, "|", color=colour, ms=12, mew=3, clip_on=False)
-            ax.annotate("no point of the box", (0.0, y), xytext=(8, 0), textcoords="offset points", va="center",
+            words = ("no sampled point; the computed values span the printed one" if c.reachable() else
+                     "no point of the box, nor the targeted search")
+            ax.annotate(words, (0.0, y), xytext=(8, 0), textcoords="offset points", va="center",
                         fontsize=8, color=colour)
     ax.axvline(0.5, color="black", lw=1, ls="--")
     ax.set_xlim(0, 1)
-    ax.set_yticks(range(len(chosen)), [_label(c) for c in chosen], fontsize=8)
+    ax.set_yticks(range(len(chosen)), _labels(chosen), fontsize=8)
     ax.invert_yaxis()
     ax.set_xlabel("share of the plausible box reproducing the printed value (dashed: one half)")
-    handles = [plt.Line2D([], [], color=col, lw=6, alpha=0.65, label=s) for s, col in _COLOURS.items()
-               if any(c.status == s for c in chosen)]
+    handles = [plt.Line2D([], [], color=col, lw=6, alpha=0.65, label=EVIDENCE_SHORT[k][0])
+               for k, col in _COLOURS.items() if any(c.evidence == k for c in chosen)]
     ax.legend(handles=handles, fontsize=8, loc="lower right", frameon=False, bbox_to_anchor=(1.0, 1.0),
               ncols=len(handles))
     fig.tight_layout()

@@ -294,9 +294,9 @@ def claims_table_html(records: list[dict], paper: str) -> str:
         checked = " checked" if n == 0 else ""
         out.append(f'<input type="radio" class="mr-filter" name="mr-f-{key}" id="mr-f-{key}-{k}" value="{k}"{checked}>'
                    f'<label for="mr-f-{key}-{k}" class="mr-filter-label">{html.escape(label)}</label>')
-    out.append('<p class="mr-legend">Contradiction: the paper contradicts its own numbers or equations. '
-               "Disagreement: our reconstruction of what the paper leaves out misses the printed value everywhere in "
-               "its plausible box. Inconclusive: some plausible point reaches it, but less than half of the box. "
+    out.append('<p class="mr-legend">' + html.escape(
+               f"Contradiction: {GLOSSARY['contradiction']} Robust disagreement: {GLOSSARY['robust disagreement']} "
+               f"Inconclusive: {GLOSSARY['inconclusive']} ") +
                "The share under a status is the fraction of the plausible box that reproduces the claim. Click a "
                "quantity for the note, the tolerance and the sweep.</p>")
     out.append(f'<details class="mr-claims-all"><summary>The claims table: all {len(records)} claims, each with '

@@ -263,11 +263,14 @@ def rerun_markdown(paper: str, notebook: Path, build: Path | None = None) -> str
     seconds = None
     if build is not None and (build / "execution.json").is_file():
         seconds = json.loads((build / "execution.json").read_text(encoding="utf-8")).get(paper, {}).get("seconds")
-    took = f" its last run here took {seconds:.0f} s;" if seconds else ""
-    lines = [":::{admonition} Rerun this paper", ":class: seealso dropdown", "",
+    took = (f" its last run here took {seconds:.0f} s (a run with a changed parameter runs it twice, the default "
+            "and yours, to compare their verdicts);") if seconds else ""
+    lines = [":::{admonition} Rerun this paper offline",
+             ":class: seealso dropdown mr-rerun", "",
              "You need Python 3.11 or newer, `make` and about 2 GB of disk (the pinned environment); no network "
              f"after the install;{took} {{doc}}`../book/execution` lists every notebook. Download the sources "
-             "(the link at the foot of every page), unpack them, and from their folder:", "", "```console"]
+             "(the button above; also at the foot of every page), unpack them, and from their folder:", "",
+             "```console", "make install   # the pinned environment in .venv (about 2 minutes)"]
     if example:
         lines.append(f'make reproduce PAPER={paper} ARGS="-p {example["name"]} {example["value"]}"   '
                      f'# {example["why"]}')
@@ -819,8 +822,8 @@ def stage(root: Path, build: Path) -> Path:
 
 #: the source archive every page offers (notebooks, library, data, Makefile and pins: enough to rerun offline)
 ARCHIVE = "mechrepro-source.tar.gz"
-ARCHIVE_PARTS = ("notebooks", "lib", "data", "book", "Makefile", "environment.txt", "pyproject.toml", "README.md",
-                 "_config.yml", "_toc.yml", "CITATION.cff")
+ARCHIVE_PARTS = ("notebooks", "lib", "data", "book", "tests", "benchmarks", ".ci", "Makefile", "environment.txt",
+                 "pyproject.toml", "README.md", "_config.yml", "_toc.yml", "CITATION.cff")
 _FILE_LIKE = re.compile(r"^[\w./-]+\.(?:png|svg|jpe?g|gif)$|^_images/|^[\w-]+$")
 
 
@@ -937,8 +940,15 @@ def finish_pages(html_dir: Path) -> int:
                     text.replace_with(new)
         depth = len(page.relative_to(html_dir).parts) - 1
         href = "../" * depth + f"_static/{ARCHIVE}"
-        footer = soup.select_one("footer") or soup.body
-        if footer is not None and not soup.select_one("a.mr-archive"):
+        footer = soup.select_one("footer.bd-footer-content") or soup.select_one("footer.bd-footer") or soup.body
+        box = soup.select_one("div.mr-rerun")
+        if box is not None and not soup.select_one("a.mr-archive-button"):  # the download beside the rerun box
+            line = soup.new_tag("p", attrs={"class": "mr-archive-top"})
+            button = soup.new_tag("a", href=href, attrs={"class": "mr-archive mr-archive-button", "download": ""})
+            button.string = "Download the sources to rerun offline (notebooks, library, data, tests, pins)"
+            line.append(button)
+            box.insert_before(line)
+        if footer is not None and not soup.select_one("p.mr-archive-line"):
             p = soup.new_tag("p", attrs={"class": "mr-archive-line"})
             link = soup.new_tag("a", href=href, attrs={"class": "mr-archive"})
             link.string = "Download the sources (notebooks, library, data, pins) to rerun any paper offline"
