@@ -50,7 +50,7 @@ LEAKS = [
 SENTENCE_END = re.compile(r"(?<!\bSec)(?<!\bSecs)(?<!\bEq)(?<!\bEqs)(?<!\bFig)(?<!\bFigs)(?<!\bRef)(?<!\be\.g)"
                           r"(?<!\bi\.e)(?<=[.!?])\s+(?=[A-Z])")
 #: a number in E notation in the reader's text (the pages write powers of ten)
-E_NOTATION = re.compile(r"(?<![\w.])-?\d+(?:\.\d+)?e[+-]?\d+(?![\w.])")
+E_NOTATION = re.compile(r"(?<![\w.])-?\d+(?:\.\d+)?e[+-]?\d+(?![\w]|\.\d)")
 FILE_NAME = re.compile(r"^[\w./-]+\.(?:png|svg|jpe?g|gif)$|^_images/")
 
 pytestmark = pytest.mark.browser

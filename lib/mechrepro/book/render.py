@@ -120,7 +120,7 @@ _SUP = str.maketrans("0123456789-", "⁰¹²³⁴⁵⁶⁷⁸⁹⁻")
 _FROM_SUP = str.maketrans("⁰¹²³⁴⁵⁶⁷⁸⁹⁻", "0123456789-")
 
 
-_E_NUMBER = re.compile(r"(?<![\w.])(-?\d+(?:\.\d+)?)[eE]([+-]?)0*(\d+)(?![\w.])")
+_E_NUMBER = re.compile(r"(?<![\w.])(-?\d+(?:\.\d+)?)[eE]([+-]?)0*(\d+)(?![\w]|\.\d)")
 
 
 def times_ten(text: str) -> str:
@@ -143,6 +143,8 @@ def times_ten(text: str) -> str:
     'K_H = 1.520×10⁷ N/m, Kp = 2.729×10⁻⁴ V/N, up to 10⁴ rad/s'
     >>> times_ten("a 3e0 gain, item e5, version 1.2")
     'a 3×10⁰ gain, item e5, version 1.2'
+    >>> times_ten("not K_eq = 2.0e6. Next")  # a sentence's full stop ends the number
+    'not K_eq = 2.0×10⁶. Next'
     """
     def power(m: re.Match) -> str:
         mantissa, sign, exponent = m.group(1), m.group(2), m.group(3)
