@@ -418,6 +418,17 @@ def scoreboard_chart(reports: dict[str, list[dict]], path: Path) -> Path:
     return path
 
 
+#: where a column head may break when the table is narrow (soft hyphens): the scoreboard fits at 1280 px
+_HYPHENATE = {"reproduced": "repro&shy;duced", "contradictions": "contra&shy;dictions",
+              "inconclusive": "incon&shy;clusive", "unavailable": "unavail&shy;able",
+              "disagreements": "disagree&shy;ments", "calibration": "cali&shy;bration"}
+
+
+def _soft_hyphens(words: str) -> str:
+    """A column head with soft hyphens in its long words."""
+    return " ".join(_HYPHENATE.get(w, w) for w in words.split())
+
+
 def scoreboard_markdown(claims_dir: Path, papers: list[str], titles: dict[str, str],
                         labels: dict[str, str] | None = None, chart: str = "") -> str:
     """The scoreboard as MyST Markdown: counts per paper and in total, then every finding.
@@ -456,7 +467,7 @@ def scoreboard_markdown(claims_dir: Path, papers: list[str], titles: dict[str, s
     shown = [k for k in EVIDENCE if any(c[k] for c in counts.values()) or k in ("reproduced", "contradiction",
                                                                                 "disagreement")]
     totals = {k: sum(c[k] for c in counts.values()) for k in EVIDENCE}
-    head = "".join(f"<th>{EVIDENCE_SHORT[k][1]}</th>" for k in shown)
+    head = "".join(f"<th>{_soft_hyphens(EVIDENCE_SHORT[k][1])}</th>" for k in shown)
     rows = []
     for paper, c in counts.items():
         cells = "".join(f'<td class="mr-num" data-label="{EVIDENCE_SHORT[k][1]}">{c[k]}</td>' for k in shown)
