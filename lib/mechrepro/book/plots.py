@@ -4,13 +4,27 @@
 paper, the printed value against the range our reconstruction reaches over
 everything the paper leaves open: the picture behind each ``inconclusive``
 and each robust disagreement.
+
+:func:`mark_printed` marks on a redrawn figure the values the paper prints
+for it (a table entry, a peak or a level stated in the text), taken from the
+paper's claims by id, never typed: each as a distinct marker with an error bar
+of its printed precision, or as a level with its printed band, and one legend
+entry naming where it is printed.
 """
 
 from __future__ import annotations
 
+import math
+import re
+
+import numpy as np
+
 from .claims import Claims
 
-__all__ = ["robustness_chart"]
+__all__ = ["mark_printed", "printed_label", "robustness_chart"]
+
+#: how a printed value is drawn: distinct from the book's model curves (C0, C1, ...) and markers
+PRINTED_STYLE = {"color": "black", "marker": "D", "ms": 6.5, "mfc": "white", "mew": 1.6, "capsize": 3.5}
 
 _COLOURS = {"reproduced": "#2e7d32", "inconclusive": "#1f5fa8", "discrepancy": "#b26a00", "FAILED": "#c62828"}
 
@@ -90,3 +104,188 @@ def robustness_chart(claims: Claims, ids=None, ax=None):
               ncols=len(handles))
     fig.tight_layout()
     return fig
+
+
+def _source_words(source: str) -> str:
+    """Where a claim is printed, for a legend: ``"Sec. 3.6 text (Fig. 5)"`` -> ``"text, Sec. 3.6"``."""
+    parts = [p.strip() for p in re.split(r";|, (?=Fig)", source) if p.strip()]
+    parts = [p for p in parts if p.lower() != "abstract"] or parts or [""]
+    first = re.sub(r"\s*\(.*?\)", "", parts[0]).strip()
+    m = re.fullmatch(r"(Secs?\.\s*[\w.\-–]+)(?:\s+text)?", first)
+    return f"text, {m.group(1)}" if m else first
+
+
+def printed_label(claims: Claims, ids) -> str:
+    """The legend entry of printed values: ``"printed (Table 6)"`` or ``"printed (text, Sec. 3.6)"``.
+
+    Parameters
+    ----------
+    claims : Claims
+        The paper's claims.
+    ids : str or sequence of str
+        The claims marked together.
+
+    Returns
+    -------
+    str
+        ``printed (<where>)``, the distinct places joined by ``"; "`` in the order of ``ids``.
+
+    Raises
+    ------
+    ClaimsError
+        For an unknown id.
+    """
+    ids = [ids] if isinstance(ids, str) else list(ids)
+    where = list(dict.fromkeys(_source_words(claims[cid].source) for cid in ids))
+    return f"printed ({'; '.join(w for w in where if w)})" if any(where) else "printed"
+
+
+def _number(claims: Claims, cid: str, what: str):
+    """A claim's printed value and interval ends, refusing a claim that is not a number."""
+    claim = claims[cid]  # ClaimsError (a ValueError) naming an unknown id
+    if claim.kind != "number":
+        raise ValueError(f"mark_printed: {what} claim {cid!r} is printed as {claim.published!r}, not a number; "
+                         "it has no place on an axis")
+    lo, hi = claims.printed_interval(cid)
+    return claim.printed.value, lo, hi
+
+
+def _refresh_legend(ax, handles) -> None:
+    """Add ``handles`` to the axes' legend, keeping its existing entries, place and font size."""
+    old = ax.get_legend()
+    kw = {}
+    if old is not None:
+        texts = old.get_texts()
+        kw = {"loc": getattr(old, "_loc", "best"), "ncols": getattr(old, "_ncols", 1),
+              "frameon": old.get_frame_on(), "fontsize": texts[0].get_fontsize() if texts else None}
+        if old.get_title().get_text():
+            kw["title"] = old.get_title().get_text()
+        handles = [*old.legend_handles, *handles]
+        labels = [t.get_text() for t in texts] + [h.get_label() for h in handles[len(texts):]]
+    else:
+        labels = [h.get_label() for h in handles]
+    ax.legend(handles, labels, **{k: v for k, v in kw.items() if v is not None})
+
+
+def mark_printed(ax, claims: Claims, ids, at=None, *, axis: str = "y", scale: float = 1.0,
+                 label: str | None = None, annotate: bool = False, legend: bool = True, **style):
+    """Mark the paper's printed values on a redrawn figure, taken from its claims by id.
+
+    Each value is a distinct marker (a white diamond edged black) with an error bar spanning the interval its
+    printed digits stand for (:meth:`Claims.printed_interval`: half a unit of the last digit when rounded); a
+    value with no printed position (``at=None``) is a level: a dashed line across the axes with its printed band.
+    One legend entry names where the values are printed (:func:`printed_label`).
+
+    Parameters
+    ----------
+    ax : matplotlib.axes.Axes
+        The figure's axes.
+    claims : Claims
+        The paper's claims.
+    ids : str or sequence of str
+        The claims whose printed numbers are marked (values on ``axis``).
+    at : float, str, sequence of float or str, or None
+        The position of each mark along the other axis, in that axis' unit: a number (where the paper states
+        the value: 450 rpm), or a claim id whose printed number is the position (a printed peak speed, drawn
+        with its own error bar). One for all ids or one per id. ``None``: the paper prints no position; each
+        value is drawn as a level.
+    axis : {"y", "x"}
+        The axis the values belong to.
+    scale : float
+        Factor from the claims' unit to the axis' unit (1e-3 for W to kW; applies to the values only).
+    label : str, optional
+        The legend entry (default: :func:`printed_label`).
+    annotate : bool
+        Also write each printed text (and unit) beside its mark.
+    legend : bool
+        Add the entry to the axes' legend (keeping its other entries).
+    **style : dict
+        Matplotlib keywords overriding the marker style (``color``, ``marker``, ``ms``...).
+
+    Returns
+    -------
+    list of matplotlib artists
+        The error-bar container (or the lines and bands of levels), then any annotations.
+
+    Raises
+    ------
+    ValueError
+        For no id, an unknown id (:class:`ClaimsError`), a claim that is not a number, an unknown ``axis``, a
+        non-finite or zero ``scale``, or a number of positions that is neither one nor one per id.
+
+    Examples
+    --------
+    >>> import pathlib, tempfile
+    >>> import matplotlib
+    >>> matplotlib.use("Agg")
+    >>> import matplotlib.pyplot as plt
+    >>> f = pathlib.Path(tempfile.mkdtemp()) / "claims.csv"
+    >>> _ = f.write_text("id,quantity,published,unit,source,tolerance,basis,expect,note,passage\\n"
+    ...                  "peak,peak power,3.6,kW,Sec. 3.6 text (Fig. 5),,printed,reproduce,,\\n"
+    ...                  "speed,peak speed,600,rpm,Sec. 3.6 text (Fig. 5),,printed,reproduce,,\\n")
+    >>> claims = Claims("demo", f)
+    >>> fig, ax = plt.subplots()
+    >>> (bars,) = mark_printed(ax, claims, "peak", at="speed")
+    >>> bars.lines[0].get_xydata().tolist(), ax.get_legend().get_texts()[0].get_text()
+    ([[600.0, 3.6]], 'printed (text, Sec. 3.6)')
+    >>> mark_printed(ax, claims, "nope")
+    Traceback (most recent call last):
+    ...
+    mechrepro.book.claims.ClaimsError: ...claims.csv: no claim with id 'nope'
+    >>> plt.close(fig)
+    """
+    ids = [ids] if isinstance(ids, str) else list(ids)
+    if not ids:
+        raise ValueError("mark_printed: no claim ids given")
+    if axis not in ("x", "y"):
+        raise ValueError(f"mark_printed: axis must be 'x' or 'y', not {axis!r}")
+    if not (isinstance(scale, (int, float)) and math.isfinite(scale) and scale != 0):
+        raise ValueError(f"mark_printed: scale must be a finite non-zero number, not {scale!r}")
+    values = np.array([_number(claims, cid, "the") for cid in ids], dtype=float) * scale  # value, lo, hi
+    if scale < 0:
+        values[:, [1, 2]] = values[:, [2, 1]]
+    label = printed_label(claims, ids) if label is None else label
+    kw = {**PRINTED_STYLE, **style}
+    artists = []
+    if at is None:
+        line, span = (ax.axhline, ax.axhspan) if axis == "y" else (ax.axvline, ax.axvspan)
+        for i, (v, lo, hi) in enumerate(values):
+            artists.append(line(v, color=kw["color"], lw=1.4, ls=(0, (5, 3)), zorder=4,
+                                label=label if i == 0 else "_nolegend_"))
+            artists.append(span(lo, hi, color=kw["color"], alpha=0.15, lw=0, zorder=3))
+        handles = artists[:1]
+    else:
+        at = [at] if isinstance(at, (str, int, float, np.number)) else list(at)
+        if len(at) == 1:
+            at = at * len(ids)
+        if len(at) != len(ids):
+            raise ValueError(f"mark_printed: {len(at)} positions for {len(ids)} claims; give one, or one per claim")
+        pos = np.array([_number(claims, a, "the position") if isinstance(a, str) else (float(a),) * 3
+                        for a in at], dtype=float)
+        if not np.isfinite(pos).all():
+            raise ValueError(f"mark_printed: positions must be finite, not {at!r}")
+        err = np.abs(values[:, [1, 2]].T - values[:, 0])
+        pos_err = np.abs(pos[:, [1, 2]].T - pos[:, 0])
+        xy = (pos[:, 0], values[:, 0]) if axis == "y" else (values[:, 0], pos[:, 0])
+        xerr, yerr = (pos_err, err) if axis == "y" else (err, pos_err)
+        bars = ax.errorbar(*xy, xerr=xerr if xerr.any() else None, yerr=yerr if yerr.any() else None,
+                           fmt=kw.pop("marker"), ls="none", label=label, zorder=6, ecolor=kw["color"],
+                           mec=kw.pop("color"), **kw)
+        artists.append(bars)
+        handles = [bars]
+    if annotate:
+        for a, (cid, (v, _, _)) in enumerate(zip(ids, values, strict=True)):
+            unit = claims[cid].unit
+            text = claims[cid].published + (f" {unit}" if unit and unit != "-" else "")
+            if at is None:
+                xy, offset = ((1.0, v), (-4, 3)) if axis == "y" else ((v, 1.0), (3, -12))
+                coords = ax.get_yaxis_transform() if axis == "y" else ax.get_xaxis_transform()
+                artists.append(ax.annotate(text, xy, xytext=offset, textcoords="offset points", xycoords=coords,
+                                           ha="right" if axis == "y" else "left", fontsize=9))
+            else:
+                p = pos[a, 0]
+                artists.append(ax.annotate(text, (p, v) if axis == "y" else (v, p), xytext=(6, 6),
+                                           textcoords="offset points", fontsize=9))
+    if legend:
+        _refresh_legend(ax, handles)
+    return artists

@@ -1,0 +1,102 @@
+"""Tests of mechrepro.book.plots.mark_printed: the paper's printed values drawn from its claims, never typed."""
+
+import matplotlib
+
+matplotlib.use("Agg")
+
+import matplotlib.pyplot as plt  # noqa: E402
+import numpy as np  # noqa: E402
+import pytest  # noqa: E402
+from mechrepro.book.claims import Claims, ClaimsError  # noqa: E402
+from mechrepro.book.plots import mark_printed, printed_label  # noqa: E402
+
+ROWS = """id,quantity,published,unit,source,tolerance,basis,expect,note,passage
+peak,peak power,3.6,kW,Sec. 3.6 text (Fig. 5),,printed,reproduce,,
+speed,peak speed,600,rpm,Sec. 3.6 text (Fig. 5),,printed,reproduce,,
+ucl,upper control limit,1.755,mm,Sec. 3.2 text,,printed,reproduce,,
+sd,a standard deviation,0.7917,mm,Table 9,,printed,reproduce,,
+ratio,a torque ratio,2.7,-,Abstract; Sec. 3.7 text (Fig. 9),,printed,reproduce,,
+flag,a statement,true,-,Sec. 4,,printed,reproduce,,
+"""
+
+
+@pytest.fixture
+def claims(tmp_path):
+    f = tmp_path / "claims.csv"
+    f.write_text(ROWS, encoding="utf-8")
+    return Claims("demo", f)
+
+
+@pytest.fixture
+def ax():
+    fig, ax = plt.subplots()
+    yield ax
+    plt.close(fig)
+
+
+def test_a_point_with_a_printed_position_carries_both_printed_precisions(claims, ax):
+    (bars,) = mark_printed(ax, claims, "peak", at="speed")
+    assert bars.lines[0].get_xydata().tolist() == [[600.0, 3.6]]
+    # error bars: the printed intervals, +-0.05 kW and +-0.5 rpm
+    segments = [c.get_segments()[0] for c in bars.lines[2]]
+    spans = sorted(float(np.ptp(np.asarray(s), axis=0).max()) for s in segments)
+    assert spans == pytest.approx([0.1, 1.0])
+    assert [t.get_text() for t in ax.get_legend().get_texts()] == ["printed (text, Sec. 3.6)"]
+
+
+def test_several_values_at_numeric_positions_and_a_scale(claims, ax):
+    (bars,) = mark_printed(ax, claims, ["peak", "ratio"], at=[1.0, 2.0], scale=1000.0, label="printed")
+    assert bars.lines[0].get_xydata().tolist() == [[1.0, 3600.0], [2.0, 2700.0]]
+    assert bars.get_label() == "printed"
+
+
+def test_a_level_without_printed_position_is_a_line_with_its_band(claims, ax):
+    line, band = mark_printed(ax, claims, "ucl")
+    assert line.get_ydata()[0] == pytest.approx(1.755)
+    lo, hi = band.get_bbox().y0, band.get_bbox().y1  # a Rectangle in data units along y
+    assert (lo, hi) == pytest.approx((1.7545, 1.7555))
+    line, _ = mark_printed(ax, claims, "sd", axis="x", legend=False)
+    assert line.get_xdata()[0] == pytest.approx(0.7917)
+
+
+def test_the_existing_legend_keeps_its_entries(claims, ax):
+    ax.plot([0, 1], [0, 1], label="ours")
+    ax.legend(loc="upper left", fontsize=8)
+    mark_printed(ax, claims, "ucl")
+    legend = ax.get_legend()
+    assert [t.get_text() for t in legend.get_texts()] == ["ours", "printed (text, Sec. 3.2)"]
+    assert legend.get_texts()[0].get_fontsize() == 8
+
+
+def test_annotations_write_the_printed_text_and_unit(claims, ax):
+    artists = mark_printed(ax, claims, ["peak", "ratio"], at=[1.0, 2.0], annotate=True, legend=False)
+    assert [a.get_text() for a in artists[1:]] == ["3.6 kW", "2.7"]
+    artists = mark_printed(ax, claims, "ucl", annotate=True, legend=False)
+    assert artists[-1].get_text() == "1.755 mm"
+
+
+def test_labels_name_where_the_values_are_printed(claims):
+    assert printed_label(claims, "sd") == "printed (Table 9)"
+    assert printed_label(claims, "ratio") == "printed (text, Sec. 3.7)"
+    assert printed_label(claims, ["sd", "ucl", "sd"]) == "printed (Table 9; text, Sec. 3.2)"
+
+
+@pytest.mark.parametrize(("kwargs", "match"), [
+    (dict(ids="nope"), "no claim with id 'nope'"),
+    (dict(ids=[]), "no claim ids"),
+    (dict(ids="flag", at=1.0), "'flag' is printed as 'true', not a number"),
+    (dict(ids="peak", at="flag"), "position claim 'flag'"),
+    (dict(ids="peak", at="nope"), "no claim with id 'nope'"),
+    (dict(ids=["peak", "sd"], at=[1.0, 2.0, 3.0]), "3 positions for 2 claims"),
+    (dict(ids="peak", at=float("nan")), "positions must be finite"),
+    (dict(ids="peak", axis="z"), "axis must be 'x' or 'y'"),
+    (dict(ids="peak", scale=0.0), "scale must be a finite non-zero number"),
+])
+def test_bad_input_is_refused_naming_the_problem(claims, ax, kwargs, match):
+    with pytest.raises(ValueError, match=match):
+        mark_printed(ax, claims, **kwargs)
+
+
+def test_an_unknown_id_is_a_claims_error(claims, ax):
+    with pytest.raises(ClaimsError):
+        mark_printed(ax, claims, ["peak", "nope"])
