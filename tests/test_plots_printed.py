@@ -100,3 +100,12 @@ def test_bad_input_is_refused_naming_the_problem(claims, ax, kwargs, match):
 def test_an_unknown_id_is_a_claims_error(claims, ax):
     with pytest.raises(ClaimsError):
         mark_printed(ax, claims, ["peak", "nope"])
+
+
+def test_a_legend_outside_the_axes_stays_there(claims, ax):
+    ax.plot([0, 1], [0, 1], label="ours")
+    ax.legend(loc="upper left", bbox_to_anchor=(1.02, 1.0))
+    mark_printed(ax, claims, "peak", at=0.5)
+    ax.figure.canvas.draw()
+    box = ax.get_legend().get_window_extent()
+    assert box.x0 > ax.get_window_extent().x1

@@ -129,7 +129,7 @@ def r_chart(ax: plt.Axes, chart: RangeChart, *, ylabel: str, group_level: int = 
         ax.set_xticks(x, [str(i) for i in r.index])
         ax.set_xlabel(r.index.name or "subgroup")
     ax.set_ylabel(ylabel)
-    ax.legend(loc="upper left", fontsize=_SMALL)
+    ax.legend(loc="upper right", fontsize=_SMALL)  # the first operator's out-of-control points are often on the left
     ax.grid(alpha=0.3)
     return ax
 

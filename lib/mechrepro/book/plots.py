@@ -158,6 +158,8 @@ def _refresh_legend(ax, handles) -> None:
         texts = old.get_texts()
         kw = {"loc": getattr(old, "_loc", "best"), "ncols": getattr(old, "_ncols", 1),
               "frameon": old.get_frame_on(), "fontsize": texts[0].get_fontsize() if texts else None}
+        if getattr(old, "_bbox_to_anchor", None) is not None:
+            kw["bbox_to_anchor"] = old._bbox_to_anchor
         if old.get_title().get_text():
             kw["title"] = old.get_title().get_text()
         handles = [*old.legend_handles, *handles]
@@ -173,7 +175,8 @@ def mark_printed(ax, claims: Claims, ids, at=None, *, axis: str = "y", scale: fl
 
     Each value is a distinct marker (a white diamond edged black) with an error bar spanning the interval its
     printed digits stand for (:meth:`Claims.printed_interval`: half a unit of the last digit when rounded); a
-    value with no printed position (``at=None``) is a level: a dashed line across the axes with its printed band.
+    value with no printed position (``at=None``) is a level: a dashed line across the axes, a diamond at each end,
+    with its printed band.
     One legend entry names where the values are printed (:func:`printed_label`).
 
     Parameters
@@ -250,8 +253,9 @@ def mark_printed(ax, claims: Claims, ids, at=None, *, axis: str = "y", scale: fl
     if at is None:
         line, span = (ax.axhline, ax.axhspan) if axis == "y" else (ax.axvline, ax.axvspan)
         for i, (v, lo, hi) in enumerate(values):
-            artists.append(line(v, color=kw["color"], lw=1.4, ls=(0, (5, 3)), zorder=4,
-                                label=label if i == 0 else "_nolegend_"))
+            artists.append(line(v, color=kw["color"], lw=1.5, ls=(0, (5, 3)), zorder=6, marker=kw["marker"],
+                                ms=kw["ms"], mfc=kw["mfc"], mew=kw["mew"], clip_on=False,
+                                label=label if i == 0 else "_nolegend_"))  # a diamond at each end
             artists.append(span(lo, hi, color=kw["color"], alpha=0.15, lw=0, zorder=3))
         handles = artists[:1]
     else:
