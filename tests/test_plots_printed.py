@@ -50,6 +50,12 @@ def test_several_values_at_numeric_positions_and_a_scale(claims, ax):
     assert bars.get_label() == "printed"
 
 
+def test_an_offset_places_an_overshoot_above_the_final_value(claims, ax):
+    line, band = mark_printed(ax, claims, "peak", scale=4.0 / 100, offset=4.0)  # 3.6 % of a 4 kN step, in kN
+    assert line.get_ydata()[0] == pytest.approx(4.144)
+    assert (band.get_bbox().y0, band.get_bbox().y1) == pytest.approx((4.142, 4.146))
+
+
 def test_a_level_without_printed_position_is_a_line_with_its_band(claims, ax):
     line, band = mark_printed(ax, claims, "ucl")
     assert line.get_ydata()[0] == pytest.approx(1.755)
@@ -91,6 +97,7 @@ def test_labels_name_where_the_values_are_printed(claims):
     (dict(ids="peak", at=float("nan")), "positions must be finite"),
     (dict(ids="peak", axis="z"), "axis must be 'x' or 'y'"),
     (dict(ids="peak", scale=0.0), "scale must be a finite non-zero number"),
+    (dict(ids="peak", offset=float("inf")), "offset must be a finite number"),
 ])
 def test_bad_input_is_refused_naming_the_problem(claims, ax, kwargs, match):
     with pytest.raises(ValueError, match=match):
@@ -109,3 +116,35 @@ def test_a_legend_outside_the_axes_stays_there(claims, ax):
     ax.figure.canvas.draw()
     box = ax.get_legend().get_window_extent()
     assert box.x0 > ax.get_window_extent().x1
+
+
+def test_a_new_legend_lists_the_other_labelled_artists_too(claims, ax):
+    ax.plot([0, 1], [0, 1], label="model")
+    mark_printed(ax, claims, "peak", at=0.5)
+    assert [t.get_text() for t in ax.get_legend().get_texts()] == ["model", "printed (text, Sec. 3.6)"]
+
+
+def test_the_step_figure_marks_a_runs_printed_overshoot_and_settling_time_on_a_zoom(tmp_path):
+    from types import SimpleNamespace
+
+    from mechrepro import hydraulics as h
+
+    f = tmp_path / "claims.csv"
+    f.write_text("id,quantity,published,unit,source,tolerance,basis,expect,note,passage\n"
+                 "fig8.pipes.overshoot,overshoot,3.87,%,Sec. 5,,printed,reproduce,,\n"
+                 "fig8.pipes.settling,settling time,0.33,s,Sec. 5,,printed,reproduce,,\n", encoding="utf-8")
+    t = np.linspace(0.0, 1.0, 501)
+    ref = np.where(t > 0.2, 4e3, 0.0)
+    run = SimpleNamespace(t=t, F_e=ref * (1 - np.exp(-np.clip(t - 0.2, 0, None) / 0.02)), p_A=ref, p_B=0 * t,
+                          U_C=ref / 1e3, F_ref=ref)
+    scenario = SimpleNamespace(step_time=0.2, disturbance_time=0.8)
+    fig = h.scenario_figure({"pipes": run, "hoses": run}, scenario=scenario, claims=Claims("demo", f))
+    zoom = fig.axes[0].child_axes[0]
+    levels = [line for line in zoom.get_lines() if line.get_label().startswith("printed")]
+    assert levels[0].get_ydata()[0] == pytest.approx(4.0 * 1.0387)  # kN: 3.87 % above the 4 kN step
+    assert levels[1].get_xdata()[0] == pytest.approx(0.53)  # s: 0.33 s after the step
+    texts = [t.get_text() for t in fig.axes[0].get_legend().get_texts()]
+    assert texts[-2:] == ["printed overshoot, pipes", "printed settling time, pipes"]  # none printed for hoses
+    plt.close(fig)
+    with pytest.raises(ValueError, match="needs the scenario"):
+        h.scenario_figure({"pipes": run}, claims=Claims("demo", f))

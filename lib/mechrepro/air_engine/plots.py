@@ -2,19 +2,29 @@
 
 Each function draws one figure from library results and returns the
 matplotlib Figure (7 inches wide, at most two panels a row, labelled axes
-with units); the caller glues or saves it. Plotting is this module's only
-purpose.
+with units); the caller glues or saves it. Given the paper's claims, the
+figures of the paper's statements mark the values it prints for them
+(:func:`mechrepro.book.plots.mark_printed`, by claim id). Plotting is this
+module's only purpose.
 """
 
 from __future__ import annotations
 
 import numpy as np
 
+from ..book.plots import mark_printed
 from .components import P_ATM, kinetic_share, polytropic_loss
 from .cycle import Engine, valve_areas
 from .paper import Reconstruction
 
 __all__ = ["air_power_figure", "fig5_figure", "fig6_figure", "fig10_figure", "spans_figure", "valve_area_figure"]
+
+#: the values Sec. 4 prints for Fig. 10, at the ends of its two printed sweeps: (parameter, row) -> claim ids
+FIG10_PRINTED = {("IVC", "efficiency"): ("fig10.ivc.eff70", "fig10.ivc.eff130"),
+                 ("EPD", "efficiency"): ("fig10.epd.eff10", "fig10.epd.eff16"),
+                 ("EPD", "power"): ("fig10.epd.power10", "fig10.epd.power16")}
+#: the Fig. 10 values printed as a position on the parameter's axis (no value of the curve printed there)
+FIG10_LEVELS = {("IVC", "power"): "fig10.ivc.power_peak"}
 
 
 def _figure(rows: int, cols: int, height: float, **kw):
@@ -96,17 +106,20 @@ def valve_area_figure(engine: Engine):
     return fig
 
 
-def fig5_figure(rec: Reconstruction, peak: tuple[float, float] | None = None):
+def fig5_figure(rec: Reconstruction, peak: tuple[float, float] | None = None, *, claims=None):
     """Fig. 5: efficiency and power of the four- and two-valve engines over speed.
 
-    The span of the readings is shaded and the calibration point ``peak`` starred.
+    The span of the readings is shaded; the calibration point is marked from the claims (``claims``: the
+    printed highest power at its printed speed, both with their printed precision) or starred (``peak``).
 
     Parameters
     ----------
     rec : Reconstruction
         The reconstruction (its ``fig5`` curves and readings).
     peak : tuple of float, optional
-        The calibration target (power [kW], speed [rpm]) to mark; None: no mark.
+        The calibration target (power [kW], speed [rpm]) to star; None: no star.
+    claims : mechrepro.book.claims.Claims, optional, keyword-only
+        The paper's claims: mark ``fig5.peak_power`` at ``fig5.peak_speed`` (Sec. 3.6 text).
 
     Returns
     -------
@@ -120,7 +133,7 @@ def fig5_figure(rec: Reconstruction, peak: tuple[float, float] | None = None):
     >>> root = Path(__file__).resolve().parents[3]  # the book's root (an editable install)
     >>> rec = reconstruct(PaperTables.read(root / "data" / "06-four-valve-air-engine", fig5_peak=(3.0, 500.0)))
     >>> fig5_figure(rec).axes[0].get_xlabel()
-    'speed [rpm]'
+    'crankshaft speed [rpm]'
     """
     fig, axes = _figure(1, 2, 3.2)
     ax1, ax2 = axes[0]
@@ -131,20 +144,28 @@ def fig5_figure(rec: Reconstruction, peak: tuple[float, float] | None = None):
     if peak is not None:
         ax2.plot([peak[1]], [peak[0]], "k*", ms=10, label="calibration (paper)")
     for ax, label in ((ax1, "energy efficiency [%]"), (ax2, "output power [kW]")):
-        ax.axvspan(rec.readings.fig5_low_rpm, rec.readings.fig5_high_rpm, color="0.92", zorder=0)
-        ax.set(xlabel="speed [rpm]", ylabel=label)
+        ax.axvspan(rec.readings.fig5_low_rpm, rec.readings.fig5_high_rpm, color="0.92", zorder=0,
+                   label="span of the statements" if ax is ax1 else None)
+        ax.set(xlabel="crankshaft speed [rpm]", ylabel=label)
         ax.legend(fontsize=8)
+    if claims is not None:
+        mark_printed(ax2, claims, "fig5.peak_power", at="fig5.peak_speed",
+                     label="printed peak (text, Sec. 3.6)")
+        ax2.legend(fontsize=8, loc="lower left")  # below the curves' peaks
     fig.tight_layout()
     return fig
 
 
-def fig6_figure(rec: Reconstruction):
+def fig6_figure(rec: Reconstruction, *, claims=None):
     """Fig. 6: output power and efficiency of the four-valve engine over the supply pressure.
 
     Parameters
     ----------
     rec : Reconstruction
         The reconstruction (its ``fig6`` curve).
+    claims : mechrepro.book.claims.Claims, optional, keyword-only
+        The paper's claims: mark ``fig6.efficiency_peak``, the supply pressure beyond which the efficiency falls
+        (Sec. 3.6 text), as a level on the pressure axis (the efficiency there is not printed).
 
     Returns
     -------
@@ -162,18 +183,21 @@ def fig6_figure(rec: Reconstruction):
     """
     fig, axes = _figure(1, 1, 3.4)
     ax = axes[0, 0]
-    ax.plot(rec.fig6.index, rec.fig6["power [kW]"], "C0o-", ms=3, label="output power")
+    (power,) = ax.plot(rec.fig6.index, rec.fig6["power [kW]"], "C0o-", ms=3, label="output power (model)")
     ax.set(xlabel="supply pressure [MPa]", ylabel="output power [kW]")
     right = ax.twinx()
-    right.plot(rec.fig6.index, rec.fig6["efficiency [%]"], "C1s-", ms=3, label="efficiency")
+    (eff,) = right.plot(rec.fig6.index, rec.fig6["efficiency [%]"], "C1s-", ms=3, label="efficiency (model)")
     right.set_ylabel("energy efficiency [%]")
     right.grid(False)
-    fig.legend(loc="upper left", bbox_to_anchor=(0.1, 0.9))
+    right.legend(handles=[power, eff], loc="upper left")  # on the upper axes, so no curve hides it
+    if claims is not None:
+        mark_printed(right, claims, "fig6.efficiency_peak", axis="x",
+                     label="printed: efficiency falls beyond (text, Sec. 3.6)")
     fig.tight_layout()
     return fig
 
 
-def fig10_figure(rec: Reconstruction, parameters=(("IVC", "deg"), ("EPD", "mm"))):
+def fig10_figure(rec: Reconstruction, parameters=(("IVC", "deg"), ("EPD", "mm")), *, claims=None):
     """Fig. 10: efficiency (top) and power (bottom) against some of the eight parameters.
 
     Parameters
@@ -183,6 +207,9 @@ def fig10_figure(rec: Reconstruction, parameters=(("IVC", "deg"), ("EPD", "mm"))
     parameters : sequence of tuple of str
         ``(parameter, unit)`` of each column of panels: keys of ``rec.fig10`` (LC, IVL, IVC, IHD, EVL, EVC, EPD,
         EHD) and the unit of their table (mm or deg).
+    claims : mechrepro.book.claims.Claims, optional, keyword-only
+        The paper's claims: mark the values Sec. 4 prints (:data:`FIG10_PRINTED` at the two ends of each study,
+        which are the ends of the printed sweeps; :data:`FIG10_LEVELS` as a level on the parameter's axis).
 
     Returns
     -------
@@ -196,18 +223,32 @@ def fig10_figure(rec: Reconstruction, parameters=(("IVC", "deg"), ("EPD", "mm"))
     >>> root = Path(__file__).resolve().parents[3]  # the book's root (an editable install)
     >>> rec = reconstruct(PaperTables.read(root / "data" / "06-four-valve-air-engine", fig5_peak=(3.0, 500.0)))
     >>> fig10_figure(rec).axes[2].get_xlabel()
-    'IVC [deg]'
+    'intake valve close angle IVC [deg]'
     """
     fig, axes = _figure(2, len(parameters), 5.0, sharey="row")
     for j, (name, unit) in enumerate(parameters):
         study = rec.fig10[name]
-        axes[0, j].plot(study.index, study["efficiency [%]"], "o-")
-        axes[1, j].plot(study.index, study["power [kW]"], "o-", color="C1")
-        axes[1, j].set_xlabel(f"{name} [{unit}]")
-    axes[0, 0].set_ylabel("efficiency [%]")
+        axes[0, j].plot(study.index, study["efficiency [%]"], "o-", label="model")
+        axes[1, j].plot(study.index, study["power [kW]"], "o-", color="C1", label="model")
+        axes[1, j].set_xlabel(f"{_FIG10_WORDS.get(name, name)} {name} [{unit}]")
+        for i, row in enumerate(("efficiency", "power")):
+            ax = axes[i, j]
+            if claims is not None and (name, row) in FIG10_PRINTED:
+                mark_printed(ax, claims, FIG10_PRINTED[name, row], at=study.index[[0, -1]].to_numpy(dtype=float),
+                             label="printed (text, Sec. 4)")
+            if claims is not None and (name, row) in FIG10_LEVELS:
+                mark_printed(ax, claims, FIG10_LEVELS[name, row], axis="x", label="printed: power falls beyond")
+            if ax.get_legend() is None:
+                ax.legend()
+    axes[0, 0].set_ylabel("energy efficiency [%]")
     axes[1, 0].set_ylabel("output power [kW]")
     fig.tight_layout()
     return fig
+
+
+_FIG10_WORDS = {"LC": "clearance distance", "IVL": "intake cam maximum lift", "IVC": "intake valve close angle",
+                "IHD": "intake valve head diameter", "EVL": "exhaust cam maximum lift", "EVC": "exhaust valve close angle",
+                "EPD": "exhaust passage diameter", "EHD": "exhaust valve head diameter"}
 
 
 def spans_figure(rec: Reconstruction):

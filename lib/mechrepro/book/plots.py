@@ -164,12 +164,12 @@ def _refresh_legend(ax, handles) -> None:
             kw["title"] = old.get_title().get_text()
         handles = [*old.legend_handles, *handles]
         labels = [t.get_text() for t in texts] + [h.get_label() for h in handles[len(texts):]]
-    else:
-        labels = [h.get_label() for h in handles]
+    else:  # every labelled artist of the axes (the model's curves too), ours among them
+        handles, labels = ax.get_legend_handles_labels()
     ax.legend(handles, labels, **{k: v for k, v in kw.items() if v is not None})
 
 
-def mark_printed(ax, claims: Claims, ids, at=None, *, axis: str = "y", scale: float = 1.0,
+def mark_printed(ax, claims: Claims, ids, at=None, *, axis: str = "y", scale: float = 1.0, offset: float = 0.0,
                  label: str | None = None, annotate: bool = False, legend: bool = True, **style):
     """Mark the paper's printed values on a redrawn figure, taken from its claims by id.
 
@@ -194,8 +194,10 @@ def mark_printed(ax, claims: Claims, ids, at=None, *, axis: str = "y", scale: fl
         value is drawn as a level.
     axis : {"y", "x"}
         The axis the values belong to.
-    scale : float
-        Factor from the claims' unit to the axis' unit (1e-3 for W to kW; applies to the values only).
+    scale, offset : float
+        The axis position of a printed value ``v`` is ``offset + scale v`` (``scale`` 1e-3 for W to kW; an
+        overshoot in % of a step ``s`` above a final force ``f``: ``scale = s / 100``, ``offset = f``; a settling
+        time after a step at ``t0``: ``offset = t0``). They apply to the values only, not to ``at``.
     label : str, optional
         The legend entry (default: :func:`printed_label`).
     annotate : bool
@@ -214,7 +216,8 @@ def mark_printed(ax, claims: Claims, ids, at=None, *, axis: str = "y", scale: fl
     ------
     ValueError
         For no id, an unknown id (:class:`ClaimsError`), a claim that is not a number, an unknown ``axis``, a
-        non-finite or zero ``scale``, or a number of positions that is neither one nor one per id.
+        non-finite or zero ``scale``, a non-finite ``offset``, or a number of positions that is neither one nor
+        one per id.
 
     Examples
     --------
@@ -244,7 +247,9 @@ def mark_printed(ax, claims: Claims, ids, at=None, *, axis: str = "y", scale: fl
         raise ValueError(f"mark_printed: axis must be 'x' or 'y', not {axis!r}")
     if not (isinstance(scale, (int, float)) and math.isfinite(scale) and scale != 0):
         raise ValueError(f"mark_printed: scale must be a finite non-zero number, not {scale!r}")
-    values = np.array([_number(claims, cid, "the") for cid in ids], dtype=float) * scale  # value, lo, hi
+    if not (isinstance(offset, (int, float)) and math.isfinite(offset)):
+        raise ValueError(f"mark_printed: offset must be a finite number, not {offset!r}")
+    values = offset + np.array([_number(claims, cid, "the") for cid in ids], dtype=float) * scale  # value, lo, hi
     if scale < 0:
         values[:, [1, 2]] = values[:, [2, 1]]
     label = printed_label(claims, ids) if label is None else label
