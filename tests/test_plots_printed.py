@@ -143,8 +143,45 @@ def test_the_step_figure_marks_a_runs_printed_overshoot_and_settling_time_on_a_z
     levels = [line for line in zoom.get_lines() if line.get_label().startswith("printed")]
     assert levels[0].get_ydata()[0] == pytest.approx(4.0 * 1.0387)  # kN: 3.87 % above the 4 kN step
     assert levels[1].get_xdata()[0] == pytest.approx(0.53)  # s: 0.33 s after the step
-    texts = [t.get_text() for t in fig.axes[0].get_legend().get_texts()]
+    texts = [t.get_text() for t in fig.legends[0].get_texts()]
     assert texts[-2:] == ["printed overshoot, pipes", "printed settling time, pipes"]  # none printed for hoses
     plt.close(fig)
     with pytest.raises(ValueError, match="needs the scenario"):
         h.scenario_figure({"pipes": run}, claims=Claims("demo", f))
+
+
+def test_fig6_of_paper_03_marks_the_printed_maxima_of_panels_a_and_c(tmp_path):
+    from mechrepro import cracked_rotor_plots as crp
+    from mechrepro.cracked_rotor import OpeningRecord
+
+    f = tmp_path / "claims.csv"
+    f.write_text("id,quantity,published,unit,source,tolerance,basis,expect,note,passage\n"
+                 "fig6.pmax.l0001,largest opening,0.027,-,Fig. 6a; Sec. 3.2.1,,printed,reproduce,,\n"
+                 "fig6.pmax.l01,largest opening,0.016,-,Fig. 6c; Sec. 3.2.1,,printed,reproduce,,\n", encoding="utf-8")
+    t = np.arange(5.0)
+    rec = OpeningRecord(t, np.array([0.0, 0.4, 1.0, 0.4, 0.0]), t, t, 1.0, 1.0)
+    fig = crp.rate_figure([rec] * 3, [0.001, 0.01, 0.1], scale=0.03, claims=Claims("demo", f))
+    texts = [[t.get_text() for t in ax.get_legend().get_texts()] for ax in fig.axes]
+    assert texts == [["model (central choice)", "printed maximum (Fig. 6a)"], ["model (central choice)"],
+                     ["model (central choice)", "printed maximum (Fig. 6c)"]]
+    assert fig.axes[2].lines[1].get_ydata()[0] == pytest.approx(0.016)
+
+
+def test_fig3_of_paper_07_takes_the_printed_times_from_the_claims(tmp_path):
+    import pandas as pd
+    from mechrepro import isf, isf_plots
+
+    f = tmp_path / "claims.csv"
+    f.write_text("id,quantity,published,unit,source,tolerance,basis,expect,note,passage\n"
+                 "fig3.t.406,time,59.366,s,Fig. 3,,printed,reproduce,,\n"
+                 "fig3.t.407,time,59.577,s,Fig. 3,,printed,unavailable,copies disagree,\n", encoding="utf-8")
+    a = np.radians(np.linspace(200.0, 300.0, 4))
+    pts = pd.DataFrame({"x": 4.8 * np.cos(a), "y": 4.8 * np.sin(a)}, index=range(405, 409))
+    times = isf.chained_times(pts, {405: 59.0}, feed=1000.0)
+    fig = isf_plots.fig3_times(pts, times, {406: (0.0, "reproduced"), 407: (0.0, "unavailable")},
+                               claims=Claims("demo", f))
+    ax = fig.axes[1]
+    assert [t.get_text() for t in ax.get_legend().get_texts()] == [
+        "Eq. (1) from 405", "printed, reproduced", "printed, the two copies disagree"]
+    assert ax.containers[0].lines[0].get_xydata().tolist() == [[406.0, 59.366]]  # the claim's value, not the 0.0
+    plt.close(fig)

@@ -162,8 +162,22 @@ def tradeoff_figure(system, k_p, *, tau_d: float, marks=(), highlight: float | N
     return fig
 
 
-def scenario_figure(results: dict, *, disturbance_time: float | None = None):
+def _padded(values, pad: float = 0.15):
+    """Limits around ``values`` padded by a share of their span."""
+    lo, hi = float(np.min(values)), float(np.max(values))
+    span = hi - lo or abs(hi) * 0.01 or 1.0
+    return lo - pad * span, hi + pad * span
+
+
+def scenario_figure(results: dict, *, disturbance_time: float | None = None, scenario=None, claims=None,
+                    prefix: str = "fig8"):
     """Force, load pressure and control signal of several runs of one scenario (the layout of Fig. 8).
+
+    With ``claims``, the overshoot and settling time the paper prints for a run (claims
+    ``<prefix>.<name>.overshoot`` [%] and ``<prefix>.<name>.settling`` [s], where they exist) are marked on the
+    force panel in the run's colour (:func:`mechrepro.book.plots.mark_printed`): the overshoot as a level of force
+    (the printed percentage of the step above the reference's final value; the time of the peak is not printed),
+    the settling time as a level of time after the step, on a zoom of the end of the step.
 
     Parameters
     ----------
@@ -171,28 +185,74 @@ def scenario_figure(results: dict, *, disturbance_time: float | None = None):
         ``name -> SimulationResult`` (:func:`~mechrepro.hydraulics.run_scenario`).
     disturbance_time : float, optional
         Time of the load displacement [s], marked by a grey line.
+    scenario : ForceStepScenario, optional
+        The scenario (its ``disturbance_time`` when ``disturbance_time`` is not given, and its ``step_time``).
+    claims : mechrepro.book.claims.Claims, optional
+        The paper's claims, to mark the printed values (needs ``scenario``).
+    prefix : str
+        First part of the ids of the printed values.
 
     Returns
     -------
     matplotlib.figure.Figure
         Three panels sharing the time axis [s]: ``F_e`` [kN] with the reference,
         ``p_A - p_B`` [MPa], ``U_C`` [V].
+
+    Raises
+    ------
+    ValueError
+        For ``claims`` without ``scenario``.
     """
+    from ..book.plots import mark_printed
+
+    if claims is not None and scenario is None:
+        raise ValueError("scenario_figure: marking the printed values needs the scenario (its step time)")
+    if disturbance_time is None and scenario is not None:
+        disturbance_time = scenario.disturbance_time
     plt = _plt()
-    fig, axes = plt.subplots(3, 1, figsize=(7, 7.5), sharex=True)
-    for name, r in results.items():
+    fig, axes = plt.subplots(3, 1, figsize=(7, 7.5), sharex=True, layout="constrained")
+    ids = set() if claims is None else {c.id for c in claims}
+    marked = [(k, name, what) for k, name in enumerate(results) for what in ("overshoot", "settling")
+              if f"{prefix}.{name}.{what}" in ids]
+    zoom = None
+    if marked:  # the printed values are a few % of the step: marked on a zoom of the step's end
+        zoom = axes[0].inset_axes([0.61, 0.08, 0.37, 0.5])  # lower right: the force is at its final value there
+        settle = [claims.published_value(f"{prefix}.{n}.settling") for _, n, w in marked if w == "settling"]
+        window = (scenario.step_time, scenario.step_time + 1.6 * max(settle, default=0.3))
+    levels = []  # the forces the zoom must show [kN]: the end of each response, the printed overshoots
+    for k, (name, r) in enumerate(results.items()):
         axes[0].plot(r.t, r.F_e / 1e3, label=name)
         axes[1].plot(r.t, (r.p_A - r.p_B) / 1e6, label=name)
         axes[2].plot(r.t, r.U_C, label=name)
+        if zoom is not None:
+            late = (r.t >= window[0] + 0.4 * (window[1] - window[0])) & (r.t <= window[1])  # past the rise
+            inside = (r.t >= window[0]) & (r.t <= window[1])
+            zoom.plot(r.t[inside], r.F_e[inside] / 1e3, color=f"C{k}")
+            levels.extend(r.F_e[late] / 1e3)
     first = next(iter(results.values()))
     axes[0].plot(first.t, first.F_ref / 1e3, "k:", lw=0.8, label="reference")
+    for k, name, what in marked:
+        f0, f1 = first.F_ref[0] / 1e3, first.F_ref[-1] / 1e3  # kN, before and after the step
+        scale, offset = ((f1 - f0) / 100, f1) if what == "overshoot" else (1.0, scenario.step_time)
+        drawn = mark_printed(zoom, claims, f"{prefix}.{name}.{what}", axis="y" if what == "overshoot" else "x",
+                             scale=scale, offset=offset, color=f"C{k}", ms=5, legend=False,
+                             label=f"printed {'overshoot' if what == 'overshoot' else 'settling time'}, {name}")
+        if what == "overshoot":
+            levels.extend(drawn[0].get_ydata())
     for ax, text in zip(axes, (r"force $F_e$ [kN]", r"$p_A - p_B$ [MPa]", r"control signal $U_C$ [V]"), strict=True):
         ax.set_ylabel(text)
         if disturbance_time is not None:
             ax.axvline(disturbance_time, color="0.8", lw=0.8)
     axes[2].set_xlabel("time [s]")
-    axes[0].legend()
-    fig.tight_layout()
+    if zoom is not None:
+        zoom.set(xlim=window, ylim=_padded(np.asarray(levels, dtype=float)))
+        zoom.tick_params(labelsize=8)
+        zoom.set_title("end of the step: force [kN] against time [s]", fontsize=8)
+        handles, labels = axes[0].get_legend_handles_labels()
+        more = zoom.get_legend_handles_labels()
+        fig.legend(handles + more[0], labels + more[1], loc="outside upper center", ncols=3, fontsize=8)
+    else:
+        axes[0].legend()
     plt.close(fig)
     return fig
 
