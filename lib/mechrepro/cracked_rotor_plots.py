@@ -8,7 +8,8 @@ deflection ``delta``. Fonts follow the matplotlib rcParams (the book's style).
 The figure numbers are the paper's: Eq. (2)'s stiffness (no figure number),
 Figs. 4-5 (spectra of a slow and a fast run-up), Fig. 6 (opening degree over
 the run-up rate), Figs. 7-8 (over the bearing nonlinearity), and our order
-tracks (a cross-check of Figs. 4-5, not the paper's).
+tracks (a cross-check of Figs. 4-5, not the paper's). Given the paper's
+claims, Fig. 6 marks the maxima the paper prints for it.
 """
 
 from __future__ import annotations
@@ -20,6 +21,7 @@ import matplotlib.pyplot as plt
 import numpy as np
 
 from . import rotor as rt
+from .book.plots import mark_printed
 from .cracked_rotor import BAND_CENTRES, OpeningRecord, RunUpSpectra
 
 __all__ = ["bearing_figure", "crack_stiffness_figure", "rate_figure", "spectra_figure", "tracks_figure"]
@@ -169,7 +171,17 @@ def tracks_figure(tracks: Mapping, lam: float):
     return fig
 
 
-def rate_figure(records: Sequence[OpeningRecord], lams: Sequence[float], *, scale: float = 1.0):
+#: the maxima Fig. 6 prints, panel by panel ((a) is the calibration target of 4a/l; (b) prints none)
+FIG6_PRINTED = ("fig6.pmax.l0001", None, "fig6.pmax.l01")
+
+
+def _source(claims, cid: str) -> str:
+    """Where a claim is printed, for a legend (its first source)."""
+    return claims[cid].source.split(";")[0].strip()
+
+
+def rate_figure(records: Sequence[OpeningRecord], lams: Sequence[float], *, scale: float = 1.0, claims=None,
+                printed: Sequence[str | None] = FIG6_PRINTED):
     """Fig. 6 (a)-(c): the largest opening degree ``p`` per revolution over time, one panel per run-up rate.
 
     Parameters
@@ -180,6 +192,11 @@ def rate_figure(records: Sequence[OpeningRecord], lams: Sequence[float], *, scal
         The rates [-], for the titles.
     scale : float, keyword-only
         Factor of ``p`` (the ``4a/l`` fitted on Fig. 6a) [-].
+    claims : mechrepro.book.claims.Claims, optional, keyword-only
+        The paper's claims: mark on each panel the largest opening it prints (a level: the time of the maximum
+        is not printed), with :func:`mechrepro.book.plots.mark_printed`.
+    printed : sequence of str or None, keyword-only
+        The claim id of each panel's printed maximum (None: none printed).
 
     Returns
     -------
@@ -206,9 +223,13 @@ def rate_figure(records: Sequence[OpeningRecord], lams: Sequence[float], *, scal
     if len(records) != len(lams):
         raise ValueError(f"rate_figure: {len(records)} records for {len(lams)} rates")
     fig, axes = plt.subplots(len(lams), 1, figsize=(7.0, 2.0 * len(lams)), squeeze=False)
-    for ax, lam, rec, panel in zip(axes[:, 0], lams, records, "abcdefgh", strict=False):
-        ax.plot(rec.t_rev, scale * rec.envelope, lw=0.8, color="C0")
+    for i, (ax, lam, rec, panel) in enumerate(zip(axes[:, 0], lams, records, "abcdefgh", strict=False)):
+        ax.plot(rec.t_rev, scale * rec.envelope, lw=0.8, color="C0", label="model (central choice)")
         ax.set(title=f"({panel}) λ = {lam:g}", ylabel="largest p per rev. [-]")
+        cid = printed[i] if claims is not None and i < len(printed) else None
+        if cid is not None:
+            mark_printed(ax, claims, cid, label=f"printed maximum ({_source(claims, cid)})", legend=False)
+        ax.legend(loc="upper left", fontsize=8)
     axes[-1, 0].set(xlabel=r"dimensionless time $\omega_n t$ [-]")
     fig.tight_layout()
     plt.close(fig)

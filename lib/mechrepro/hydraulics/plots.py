@@ -216,7 +216,7 @@ def scenario_figure(results: dict, *, disturbance_time: float | None = None, sce
               if f"{prefix}.{name}.{what}" in ids]
     zoom = None
     if marked:  # the printed values are a few % of the step: marked on a zoom of the step's end
-        zoom = axes[0].inset_axes([0.61, 0.08, 0.37, 0.5])  # lower right: the force is at its final value there
+        zoom = axes[0].inset_axes([0.61, 0.08, 0.37, 0.5])  # lower right, clear of the step and of the load push
         settle = [claims.published_value(f"{prefix}.{n}.settling") for _, n, w in marked if w == "settling"]
         window = (scenario.step_time, scenario.step_time + 1.6 * max(settle, default=0.3))
     levels = []  # the forces the zoom must show [kN]: the end of each response, the printed overshoots
