@@ -13,6 +13,8 @@ import matplotlib.pyplot as plt
 import numpy as np
 import pandas as pd
 
+from .book.plots import mark_printed
+
 __all__ = ["fig3_times", "force_bars", "tool_paths"]
 
 #: how each status of a printed time is marked: (marker, colour, size, legend text)
@@ -29,7 +31,8 @@ def _needs(frame: pd.DataFrame, columns: Sequence[str], what: str) -> None:
         raise ValueError(f"{what} needs the column(s) {', '.join(missing)}; it has {list(frame.columns)}")
 
 
-def fig3_times(points: pd.DataFrame, times: pd.DataFrame, printed: Mapping) -> plt.Figure:
+def fig3_times(points: pd.DataFrame, times: pd.DataFrame, printed: Mapping, *, claims=None,
+               prefix: str = "fig3.t.") -> plt.Figure:
     """The readable points of Fig. 3 (left) and their times by Eq. (1) against the printed ones (right).
 
     Parameters
@@ -42,6 +45,11 @@ def fig3_times(points: pd.DataFrame, times: pd.DataFrame, printed: Mapping) -> p
     printed : mapping
         Point -> ``(printed time [s], status)``: ``reproduced``, ``unavailable`` or ``discrepancy`` (another
         status, such as ``FAILED``, is drawn as a grey dot with its name).
+    claims : mechrepro.book.claims.Claims, optional, keyword-only
+        The paper's claims: each printed time is then drawn from its claim ``<prefix><point>``
+        (:func:`mechrepro.book.plots.mark_printed`, with its printed precision), ``printed`` giving its status.
+    prefix : str, keyword-only
+        First part of the ids of the printed times.
 
     Returns
     -------
@@ -59,19 +67,19 @@ def fig3_times(points: pd.DataFrame, times: pd.DataFrame, printed: Mapping) -> p
     for p, (x, y) in points[["x", "y"]].iterrows():
         ax1.annotate(str(p), (x, y), fontsize=9, xytext=(3, 3), textcoords="offset points")
     ax1.set(aspect="equal", xlabel="X [mm]", ylabel="Y [mm]")
-    labels = []
     for k, (anchor, chain) in enumerate(times.groupby("anchor", sort=True)):
-        ax2.plot(chain.index, chain.time, "s-", ms=4, color=f"C{k}")
-        labels.append(f"Eq. (1) from {anchor}")
+        ax2.plot(chain.index, chain.time, "s-", ms=4, color=f"C{k}", label=f"Eq. (1) from {anchor}")
     marks = dict(_STATUS_MARKS)
     marks.update({s: ("o", "C7", 6, f"printed, {s}") for _, s in printed.values() if s not in marks})
     for status, (marker, colour, size, text) in marks.items():
         at = [p for p, (_, s) in printed.items() if s == status]
-        if at:
+        if at and claims is not None:
+            mark_printed(ax2, claims, [f"{prefix}{p}" for p in at], at=at, marker=marker, color=colour, ms=size,
+                         mew=2 if marker == "+" else 1, capsize=0, label=text, legend=False)
+        elif at:
             ax2.plot(at, [printed[p][0] for p in at], marker, ms=size, mew=2 if marker == "+" else 1,
-                     color=colour, ls="none")
-            labels.append(text)
-    ax2.legend(labels, fontsize=8, loc="upper left")
+                     color=colour, ls="none", label=text)
+    ax2.legend(fontsize=8, loc="upper left")
     first, last = int(min(times.index)), int(max(times.index))
     ax2.set(xlabel="point number", ylabel="calculated time [s]", xticks=range(first - 1, last + 1, 4))
     return fig
