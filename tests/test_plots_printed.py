@@ -161,9 +161,9 @@ def test_fig6_of_paper_03_marks_the_printed_maxima_of_panels_a_and_c(tmp_path):
     t = np.arange(5.0)
     rec = OpeningRecord(t, np.array([0.0, 0.4, 1.0, 0.4, 0.0]), t, t, 1.0, 1.0)
     fig = crp.rate_figure([rec] * 3, [0.001, 0.01, 0.1], scale=0.03, claims=Claims("demo", f))
-    texts = [[t.get_text() for t in ax.get_legend().get_texts()] for ax in fig.axes]
-    assert texts == [["model (central choice)", "printed maximum (Fig. 6a)"], ["model (central choice)"],
-                     ["model (central choice)", "printed maximum (Fig. 6c)"]]
+    assert [t.get_text() for t in fig.legends[0].get_texts()] == ["model (central choice)",
+                                                                  "printed maximum (Fig. 6a, Fig. 6c)"]
+    assert [len(ax.lines) for ax in fig.axes] == [2, 1, 2]  # (b): no maximum printed
     assert fig.axes[2].lines[1].get_ydata()[0] == pytest.approx(0.016)
 
 

@@ -222,16 +222,18 @@ def rate_figure(records: Sequence[OpeningRecord], lams: Sequence[float], *, scal
     """
     if len(records) != len(lams):
         raise ValueError(f"rate_figure: {len(records)} records for {len(lams)} rates")
-    fig, axes = plt.subplots(len(lams), 1, figsize=(7.0, 2.0 * len(lams)), squeeze=False)
-    for i, (ax, lam, rec, panel) in enumerate(zip(axes[:, 0], lams, records, "abcdefgh", strict=False)):
+    fig, axes = plt.subplots(len(lams), 1, figsize=(7.0, 2.0 * len(lams) + 0.4), squeeze=False, layout="constrained")
+    ids = [printed[i] if claims is not None and i < len(printed) else None for i in range(len(lams))]
+    level = f"printed maximum ({', '.join(_source(claims, c) for c in ids if c is not None)})" if any(ids) else ""
+    for ax, lam, rec, panel, cid in zip(axes[:, 0], lams, records, "abcdefgh", ids, strict=False):
         ax.plot(rec.t_rev, scale * rec.envelope, lw=0.8, color="C0", label="model (central choice)")
-        ax.set(title=f"({panel}) λ = {lam:g}", ylabel="largest p per rev. [-]")
-        cid = printed[i] if claims is not None and i < len(printed) else None
+        ax.set(title=f"({panel}) λ = {lam:g}", ylabel="largest opening p\nper revolution [-]")
         if cid is not None:
-            mark_printed(ax, claims, cid, label=f"printed maximum ({_source(claims, cid)})", legend=False)
-        ax.legend(loc="upper left", fontsize=8)
+            mark_printed(ax, claims, cid, label=level, legend=False)
+        ax.margins(y=0.12)
+    handles = {h.get_label(): h for ax in axes[:, 0] for h in ax.get_legend_handles_labels()[0]}
+    fig.legend(handles.values(), handles.keys(), loc="outside upper center", ncols=2, fontsize=8)
     axes[-1, 0].set(xlabel=r"dimensionless time $\omega_n t$ [-]")
-    fig.tight_layout()
     plt.close(fig)
     return fig
 
