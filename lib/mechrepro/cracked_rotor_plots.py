@@ -64,7 +64,7 @@ def crack_stiffness_figure(alpha: float):
     ax.plot(np.degrees(phi), rt.crack_stiffness(alpha, phi), lw=2, label=r"Eq. (2) repaired: $\sin 4\varphi$")
     ax.plot(np.degrees(closing), rt.closing_branch_as_extracted(alpha, closing), "--", color="C3",
             label=r"second branch as extracted: $\sin 4\pi$")
-    ax.set(xlabel=r"breathing angle $\varphi$ [deg]", ylabel=r"$k_\zeta / k$ [-]")
+    ax.set(xlabel=r"breathing angle $\varphi$ [deg]", ylabel=r"crack-direction stiffness $k_\zeta / k$ [-]")
     ax.legend(loc="center right")
     plt.close(fig)
     return fig
@@ -276,7 +276,7 @@ def bearing_figure(records: Mapping[float, OpeningRecord], label: str, *, scale:
         ax.plot(rec.t_rev, scale * rec.envelope, lw=1, label=f"{label} = {key:g}")
     if mark is not None:
         ax.axvline(mark, color="0.6", lw=0.8, ls=":")
-    ax.set(xlabel=r"dimensionless time $\omega_n t$ [-]", ylabel="largest p per revolution [-]")
+    ax.set(xlabel=r"dimensionless time $\omega_n t$ [-]", ylabel="largest opening p per revolution [-]")
     ax.legend()
     fig.tight_layout()
     plt.close(fig)

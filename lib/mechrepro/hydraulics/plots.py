@@ -55,9 +55,9 @@ def bode_comparison_figure(plant: LinearPlant, omega=None):
         resp = control.frequency_response(sys_, w)
         ax1.semilogx(w, 20 * np.log10(np.ravel(resp.magnitude)), style, label=label)
         ax2.semilogx(w, np.degrees(np.unwrap(np.ravel(resp.phase))), style, label=label)
-    ax1.set_ylabel(r"$|F_e/U_C|$ [dB re 1 N/V]")
+    ax1.set_ylabel(r"magnitude $|F_e/U_C|$ [dB re 1 N/V]")
     ax2.set_ylabel("phase [deg]")
-    ax2.set_xlabel(r"$\omega$ [rad/s]")
+    ax2.set_xlabel(r"angular frequency $\omega$ [rad/s]")
     ax1.legend()
     plt.close(fig)
     return fig
@@ -108,7 +108,7 @@ def hose_inputs_figure(system, k_h: float, *, beta_0, eps_catalogue: float, box=
         values = np.concatenate([np.asarray(eps, float).ravel(), [e_lo, e_hi, eps_catalogue]]) * 1e12
         ax.set_ylim(0.9 * values.min(), 1.1 * values.max())
     ax.set_xlabel(r"fluid bulk modulus $\beta_0$ [GPa]")
-    ax.set_ylabel(r"$\varepsilon = dE/dp$ [$10^{-12}$ m³/(m·Pa)]")
+    ax.set_ylabel(r"hose expansion slope $\varepsilon = dE/dp$ [$10^{-12}$ m³/(m·Pa)]")
     ax.legend()
     plt.close(fig)
     return fig
@@ -239,7 +239,8 @@ def scenario_figure(results: dict, *, disturbance_time: float | None = None, sce
                              label=f"printed {'overshoot' if what == 'overshoot' else 'settling time'}, {name}")
         if what == "overshoot":
             levels.extend(drawn[0].get_ydata())
-    for ax, text in zip(axes, (r"force $F_e$ [kN]", r"$p_A - p_B$ [MPa]", r"control signal $U_C$ [V]"), strict=True):
+    words = (r"force $F_e$ [kN]", r"load pressure $p_A - p_B$ [MPa]", r"control signal $U_C$ [V]")
+    for ax, text in zip(axes, words, strict=True):
         ax.set_ylabel(text)
         if disturbance_time is not None:
             ax.axvline(disturbance_time, color="0.8", lw=0.8)
