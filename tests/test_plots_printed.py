@@ -185,3 +185,36 @@ def test_fig3_of_paper_07_takes_the_printed_times_from_the_claims(tmp_path):
         "Eq. (1) from 405", "printed, reproduced", "printed, the two copies disagree"]
     assert ax.containers[0].lines[0].get_xydata().tolist() == [[406.0, 59.366]]  # the claim's value, not the 0.0
     plt.close(fig)
+
+
+def test_the_figures_of_paper_06_mark_what_the_paper_prints_for_them(tmp_path):
+    from types import SimpleNamespace
+
+    import pandas as pd
+    from mechrepro.air_engine import plots as aep
+
+    f = tmp_path / "claims.csv"
+    rows = [("fig5.peak_power", "3.6", "kW"), ("fig5.peak_speed", "600", "rpm"), ("fig6.efficiency_peak", "1.8", "MPa"),
+            ("fig10.ivc.eff70", "28", "%"), ("fig10.ivc.eff130", "20", "%"), ("fig10.ivc.power_peak", "110", "deg"),
+            ("fig10.epd.eff10", "18.2", "%"), ("fig10.epd.eff16", "25", "%"), ("fig10.epd.power10", "4", "kW"),
+            ("fig10.epd.power16", "6.7", "kW")]
+    f.write_text("id,quantity,published,unit,source,tolerance,basis,expect,note,passage\n"
+                 + "".join(f"{i},q,{v},{u},Sec. 4 text,,printed,reproduce,,\n" for i, v, u in rows), encoding="utf-8")
+    claims = Claims("demo", f)
+    curve = lambda x: pd.DataFrame({"efficiency [%]": np.linspace(20, 30, len(x)),  # noqa: E731
+                                    "power [kW]": np.linspace(3, 6, len(x))}, index=x)
+    rec = SimpleNamespace(fig5={"four-valve": curve([300.0, 600.0, 900.0]), "two-valve": curve([300.0, 600.0, 900.0])},
+                          readings=SimpleNamespace(fig5_low_rpm=300.0, fig5_high_rpm=900.0),
+                          fig6=curve([1.0, 2.0, 3.0]),
+                          fig10={"IVC": curve(np.arange(70.0, 131.0, 10.0)), "EPD": curve(np.arange(10.0, 17.0))})
+    fig = aep.fig5_figure(rec, claims=claims)
+    assert fig.axes[1].containers[0].lines[0].get_xydata().tolist() == [[600.0, 3.6]]
+    fig = aep.fig6_figure(rec, claims=claims)
+    assert any(line.get_xdata()[0] == pytest.approx(1.8) for line in fig.axes[1].lines)
+    fig = aep.fig10_figure(rec, claims=claims)
+    eff_ivc, eff_epd, power_ivc, power_epd = fig.axes
+    assert eff_ivc.containers[0].lines[0].get_xydata().tolist() == [[70.0, 28.0], [130.0, 20.0]]
+    assert power_epd.containers[0].lines[0].get_xydata().tolist() == [[10.0, 4.0], [16.0, 6.7]]
+    assert [t.get_text() for t in power_ivc.get_legend().get_texts()] == ["model", "printed: power falls beyond"]
+    assert power_ivc.get_xlabel() == "intake valve close angle IVC [deg]"
+    plt.close("all")
