@@ -47,7 +47,7 @@ def test_a_point_with_a_printed_position_carries_both_printed_precisions(claims,
 def test_several_values_at_numeric_positions_and_a_scale(claims, ax):
     (bars,) = mark_printed(ax, claims, ["peak", "ratio"], at=[1.0, 2.0], scale=1000.0, label="printed")
     assert bars.lines[0].get_xydata().tolist() == [[1.0, 3600.0], [2.0, 2700.0]]
-    assert bars.get_label() == "printed"
+    assert bars.lines[0].get_label() == "printed"  # the marker carries the legend entry
 
 
 def test_an_offset_places_an_overshoot_above_the_final_value(claims, ax):

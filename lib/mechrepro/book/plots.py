@@ -278,10 +278,11 @@ def mark_printed(ax, claims: Claims, ids, at=None, *, axis: str = "y", scale: fl
         xy = (pos[:, 0], values[:, 0]) if axis == "y" else (values[:, 0], pos[:, 0])
         xerr, yerr = (pos_err, err) if axis == "y" else (err, pos_err)
         bars = ax.errorbar(*xy, xerr=xerr if xerr.any() else None, yerr=yerr if yerr.any() else None,
-                           fmt=kw.pop("marker"), ls="none", label=label, zorder=6, ecolor=kw["color"],
+                           fmt=kw.pop("marker"), ls="none", label="_nolegend_", zorder=6, ecolor=kw["color"],
                            mec=kw.pop("color"), **kw)
+        bars.lines[0].set_label(label)  # the legend shows the marker alone (the bars are a hair wide there)
         artists.append(bars)
-        handles = [bars]
+        handles = [bars.lines[0]]
     if annotate:
         for a, (cid, (v, _, _)) in enumerate(zip(ids, values, strict=True)):
             unit = claims[cid].unit
