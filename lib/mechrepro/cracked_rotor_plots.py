@@ -8,7 +8,8 @@ deflection ``delta``. Fonts follow the matplotlib rcParams (the book's style).
 The figure numbers are the paper's: Eq. (2)'s stiffness (no figure number),
 Figs. 4-5 (spectra of a slow and a fast run-up), Fig. 6 (opening degree over
 the run-up rate), Figs. 7-8 (over the bearing nonlinearity), and our order
-tracks (a cross-check of Figs. 4-5, not the paper's).
+tracks (a cross-check of Figs. 4-5, not the paper's). Given the paper's
+claims, Fig. 6 marks the maxima the paper prints for it.
 """
 
 from __future__ import annotations
@@ -20,6 +21,7 @@ import matplotlib.pyplot as plt
 import numpy as np
 
 from . import rotor as rt
+from .book.plots import mark_printed
 from .cracked_rotor import BAND_CENTRES, OpeningRecord, RunUpSpectra
 
 __all__ = ["bearing_figure", "crack_stiffness_figure", "rate_figure", "spectra_figure", "tracks_figure"]
@@ -62,7 +64,7 @@ def crack_stiffness_figure(alpha: float):
     ax.plot(np.degrees(phi), rt.crack_stiffness(alpha, phi), lw=2, label=r"Eq. (2) repaired: $\sin 4\varphi$")
     ax.plot(np.degrees(closing), rt.closing_branch_as_extracted(alpha, closing), "--", color="C3",
             label=r"second branch as extracted: $\sin 4\pi$")
-    ax.set(xlabel=r"breathing angle $\varphi$ [deg]", ylabel=r"$k_\zeta / k$ [-]")
+    ax.set(xlabel=r"breathing angle $\varphi$ [deg]", ylabel=r"crack-direction stiffness $k_\zeta / k$ [-]")
     ax.legend(loc="center right")
     plt.close(fig)
     return fig
@@ -169,7 +171,17 @@ def tracks_figure(tracks: Mapping, lam: float):
     return fig
 
 
-def rate_figure(records: Sequence[OpeningRecord], lams: Sequence[float], *, scale: float = 1.0):
+#: the maxima Fig. 6 prints, panel by panel ((a) is the calibration target of 4a/l; (b) prints none)
+FIG6_PRINTED = ("fig6.pmax.l0001", None, "fig6.pmax.l01")
+
+
+def _source(claims, cid: str) -> str:
+    """Where a claim is printed, for a legend (its first source)."""
+    return claims[cid].source.split(";")[0].strip()
+
+
+def rate_figure(records: Sequence[OpeningRecord], lams: Sequence[float], *, scale: float = 1.0, claims=None,
+                printed: Sequence[str | None] = FIG6_PRINTED):
     """Fig. 6 (a)-(c): the largest opening degree ``p`` per revolution over time, one panel per run-up rate.
 
     Parameters
@@ -180,6 +192,11 @@ def rate_figure(records: Sequence[OpeningRecord], lams: Sequence[float], *, scal
         The rates [-], for the titles.
     scale : float, keyword-only
         Factor of ``p`` (the ``4a/l`` fitted on Fig. 6a) [-].
+    claims : mechrepro.book.claims.Claims, optional, keyword-only
+        The paper's claims: mark on each panel the largest opening it prints (a level: the time of the maximum
+        is not printed), with :func:`mechrepro.book.plots.mark_printed`.
+    printed : sequence of str or None, keyword-only
+        The claim id of each panel's printed maximum (None: none printed).
 
     Returns
     -------
@@ -205,12 +222,18 @@ def rate_figure(records: Sequence[OpeningRecord], lams: Sequence[float], *, scal
     """
     if len(records) != len(lams):
         raise ValueError(f"rate_figure: {len(records)} records for {len(lams)} rates")
-    fig, axes = plt.subplots(len(lams), 1, figsize=(7.0, 2.0 * len(lams)), squeeze=False)
-    for ax, lam, rec, panel in zip(axes[:, 0], lams, records, "abcdefgh", strict=False):
-        ax.plot(rec.t_rev, scale * rec.envelope, lw=0.8, color="C0")
-        ax.set(title=f"({panel}) λ = {lam:g}", ylabel="largest p per rev. [-]")
+    fig, axes = plt.subplots(len(lams), 1, figsize=(7.0, 2.0 * len(lams) + 0.4), squeeze=False, layout="constrained")
+    ids = [printed[i] if claims is not None and i < len(printed) else None for i in range(len(lams))]
+    level = f"printed maximum ({', '.join(_source(claims, c) for c in ids if c is not None)})" if any(ids) else ""
+    for ax, lam, rec, panel, cid in zip(axes[:, 0], lams, records, "abcdefgh", ids, strict=False):
+        ax.plot(rec.t_rev, scale * rec.envelope, lw=0.8, color="C0", label="model (central choice)")
+        ax.set(title=f"({panel}) λ = {lam:g}", ylabel="largest opening p\nper revolution [-]")
+        if cid is not None:
+            mark_printed(ax, claims, cid, label=level, legend=False)
+        ax.margins(y=0.12)
+    handles = {h.get_label(): h for ax in axes[:, 0] for h in ax.get_legend_handles_labels()[0]}
+    fig.legend(handles.values(), handles.keys(), loc="outside upper center", ncols=2, fontsize=8)
     axes[-1, 0].set(xlabel=r"dimensionless time $\omega_n t$ [-]")
-    fig.tight_layout()
     plt.close(fig)
     return fig
 
@@ -253,7 +276,7 @@ def bearing_figure(records: Mapping[float, OpeningRecord], label: str, *, scale:
         ax.plot(rec.t_rev, scale * rec.envelope, lw=1, label=f"{label} = {key:g}")
     if mark is not None:
         ax.axvline(mark, color="0.6", lw=0.8, ls=":")
-    ax.set(xlabel=r"dimensionless time $\omega_n t$ [-]", ylabel="largest p per revolution [-]")
+    ax.set(xlabel=r"dimensionless time $\omega_n t$ [-]", ylabel="largest opening p per revolution [-]")
     ax.legend()
     fig.tight_layout()
     plt.close(fig)
