@@ -355,10 +355,14 @@ def papers_markdown(papers_csv: Path, reports: dict[str, list[dict]], root: Path
     from .render import bottom_line
 
     lines = ["| # | paper | verdict |", "|---|---|---|"]
+    bib = papers_csv.parent / "references.bib"
+    authored = set(re.findall(r"@\w+\{([\w-]+),[^@]*?\bauthor\s*=", bib.read_text(encoding="utf-8"))
+                   ) if bib.is_file() else set()
     with papers_csv.open(encoding="utf-8", newline="") as f:
         for row in csv.DictReader(f):
             slug = row["slug"]
-            cite = f" {{cite:p}}`{row['bibkey']}`" if row.get("bibkey") else ""
+            # an entry without authors would be cited by its title, the title beside it twice
+            cite = f" {{cite:p}}`{row['bibkey']}`" if row.get("bibkey") in authored else ""
             if slug in reports:
                 c = evidence_counts(reports[slug])
                 n = sum(1 for r in reports[slug] if not r.get("same_as"))
@@ -908,6 +912,26 @@ def _caption_of(img) -> str:
     return f"figure of the section {' '.join(head.get_text(' ').split()).rstrip('#')}" if head else "figure"
 
 
+#: tables that lay out their own cards on a phone (the claims table, the scoreboard)
+_OWN_CARDS = ("mr-claims-table", "mr-scoreboard-table")
+
+
+def _label_cells(table) -> None:
+    """Give a table of three or more columns one card per row on a phone: each cell labelled by its column head."""
+    classes = table.get("class") or []
+    heads = table.select("thead tr")
+    if any(c in classes for c in _OWN_CARDS) or not heads:
+        return
+    names = [" ".join(th.get_text(" ").split()) for th in heads[-1].find_all(["th", "td"])]
+    if len(names) < 3:
+        return
+    for tr in table.select("tbody tr"):
+        for name, cell in zip(names, tr.find_all(["th", "td"], recursive=False), strict=False):
+            if name and not cell.get("data-label"):
+                cell["data-label"] = name
+    table["class"] = [*classes, "mr-cards"]
+
+
 def finish_pages(html_dir: Path) -> int:
     """Finish the built pages: alt text and links of images, powers of ten in tables, the archive in the footer.
 
@@ -941,6 +965,8 @@ def finish_pages(html_dir: Path) -> int:
                 a = soup.new_tag("a", href=src, attrs={"class": "mr-image-link",
                                                        "title": "open the full-resolution image"})
                 img.wrap(a)
+        for table in soup.select("article table"):
+            _label_cells(table)
         article = soup.select_one("article")
         for text in (article.find_all(string=True) if article is not None else []):
             # raw HTML (tables, the verdict box) escapes the Sphinx pass: one notation on the whole page
