@@ -77,3 +77,30 @@ def test_a_findings_more_holds_only_what_its_line_does_not_say():
     line = box[box.index('<ul class="mr-findings">'):]
     assert line.count("Eq. 3 gives 2.0.") == 1 and "<p>The input is rounded.</p>" in line, line
     assert "of 1 checkable claim, 1 rests on" in box
+
+
+@pytest.mark.parametrize("folder", sorted(p.parent for p in (ROOT / "data").glob("*/conclusions.csv")),
+                         ids=lambda p: p.name)
+def test_every_conclusion_names_rows_of_its_paper(folder):
+    """A verdict's first sentence is computed from the rows a conclusion names: a misspelt id would drop one."""
+    import csv
+
+    with (folder / "claims.csv").open(encoding="utf-8", newline="") as fh:
+        ids = {row["id"] for row in csv.DictReader(fh)}
+    with (folder / "conclusions.csv").open(encoding="utf-8", newline="") as fh:
+        rows = list(csv.DictReader(fh))
+    assert rows, f"{folder.name}: no conclusion"
+    for row in rows:
+        named = [i.strip() for col in ("claims", "caveats") for i in (row.get(col) or "").split(";") if i.strip()]
+        assert row["claims"].strip(), f"{folder.name}: {row['conclusion']!r} names no claim"
+        assert set(named) <= ids, f"{folder.name}: {row['conclusion']!r} names {sorted(set(named) - ids)}"
+
+
+def test_a_caveat_qualifies_a_conclusion_in_words():
+    recs = [{"id": "a", "status": "reproduced", "basis": "printed", "published": "2", "quantity": "q"},
+            {"id": "b", "status": "discrepancy", "basis": "equations", "published": "3", "reproduced": 4.0,
+             "quantity": "the settling time", "source": "Sec. 5", "note": "Eq. 5 gives 4."}]
+    from mechrepro.book.render import bottom_line
+
+    first = bottom_line(recs, [{"conclusion": "it works", "claims": "a", "caveats": "b"}])[0]
+    assert first.endswith("qualified by a contradiction: the settling time (Sec. 5)."), first

@@ -553,6 +553,11 @@ def finding_comparison(rec: dict) -> str:
     return f"printed {_printed_text(rec)}, ours {_value_text(rec, shown_value(rec))}"
 
 
+#: a finding that qualifies a conclusion without deciding it (``caveats`` of conclusions.csv), with its article
+_A_FINDING = {"contradiction": "a contradiction", "disagreement": "a robust disagreement",
+              "inconclusive": "an inconclusive row", "FAILED": "a FAILED row"}
+
+
 def _conclusion_phrase(recs: list[dict]) -> str:
     """What became of one of a paper's main conclusions, from the records of the rows that state it."""
     checkable = [r for r in recs if r["status"] != "unavailable"]
@@ -569,7 +574,8 @@ def _conclusion_phrase(recs: list[dict]) -> str:
         if not shares:
             return "inconclusive"
         low = min(shares)
-        edge = "; only points at its edge reach it" if low == 0 else ""
+        edge = ", though the computed values span the printed value" if low == 0 and any(
+            (r.get("robustness") or {}).get("reachable") for r in checkable) else ""
         return f"inconclusive (reproduced {box_phrase(low)}{edge})"
     if "calibration" in classes and set(classes) == {"calibration"}:
         return "matched only because a model constant was fitted to it"
@@ -590,8 +596,8 @@ def bottom_line(records: list[dict], conclusions: list[dict] | None = None) -> l
     records : list of dict
         The claims report.
     conclusions : list of dict, optional
-        ``data/<paper>/conclusions.csv``: ``conclusion`` (in words) and ``claims`` (the ids that state it,
-        separated by ``;``).
+        ``data/<paper>/conclusions.csv``: ``conclusion`` (in words), ``claims`` (the ids that state it,
+        separated by ``;``) and, optionally, ``caveats`` (ids of findings that qualify it without deciding it).
 
     Returns
     -------
@@ -617,7 +623,10 @@ def bottom_line(records: list[dict], conclusions: list[dict] | None = None) -> l
             ids = [i.strip() for i in str(c.get("claims", "")).split(";") if i.strip()]
             recs = [by_id[by_id[i].get("same_as") or i] if by_id[i].get("same_as") in by_id else by_id[i]
                     for i in ids if i in by_id]
-            parts.append(f"{c['conclusion']}: {_conclusion_phrase(recs)}")
+            caveats = [by_id[i.strip()] for i in str(c.get("caveats") or "").split(";") if i.strip() in by_id]
+            but = "".join(f", qualified by {_A_FINDING[record_evidence(r)]}: {r['quantity']} ({r.get('source', '')})"
+                          for r in caveats if record_evidence(r) in _A_FINDING)
+            parts.append(f"{c['conclusion']}: {_conclusion_phrase(recs)}{but}")
         out.append("Main conclusions: " + "; ".join(parts) + ".")
     counted = [r for r in records if not r.get("same_as")]
     rank = {("contradiction", "printed"): 0, ("contradiction", "equations"): 1, ("disagreement", "reconstruction"): 2}
