@@ -453,3 +453,14 @@ def test_joint_witnesses_need_every_claim_at_the_same_sample(tmp_path):
     assert len(c.joint_witnesses(res, {"a": "a"})) > 0 and len(c.joint_witnesses(res, {"b": "b"})) > 0
     assert c.joint_witnesses(res, {"a": "a", "b": "b"}).empty
     assert evidence_counts([{"status": "discrepancy", "basis": "printed"}])["contradiction"] == 1
+
+
+def test_the_record_gives_the_range_in_the_reading_that_decides(tmp_path):
+    """Where readings split the box, the range a reader sees is the one of the reading the verdict is judged in."""
+    c = _one(tmp_path, "reproduce")
+    labels = ("g = b", "g = a", "g = b", "g = a", "g = a")
+    c.check("r", 0.016, robustness=_rob([0.05, 0.0159, 0.06, 0.0161, 0.016], labels=labels,
+                                        readings={"g": [["a", "b"], "two readings"]}, names=("g",)))
+    rec = c["r"].to_dict()
+    assert c["r"].reading == "g = a" and rec["status"] == "reproduced"
+    assert rec["robustness"]["range"] == [0.0159, 0.06] and rec["robustness"]["reading_range"] == [0.0159, 0.0161]

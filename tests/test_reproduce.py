@@ -396,7 +396,8 @@ def test_scoreboard_markdown(tmp_path):
     ]))
     md = book.scoreboard_markdown(tmp_path, ["99-test"], {"99-test": "Test paper"})
     # columns: the classes that occur (reproduced, contradictions and disagreements always), then the total
-    assert "<th>paper</th><th>reproduced</th><th>contradictions</th><th>robust disagreements</th><th>total</th>" in md
+    assert ("<th>paper</th><th>repro&shy;duced</th><th>contra&shy;dictions</th><th>robust disagree&shy;ments</th>"
+            "<th>total</th>") in md
     assert ('<a href="../notebooks/99-test.html#claims-99-test">99 test</a></td><td class="mr-num" '
             'data-label="reproduced">1</td>') in md and 'data-label="total">3</td>' in md
     assert ('- 99: <a class="mr-claim-link" href="../notebooks/99-test.html#claim-99-test-b">q</a> '
@@ -426,8 +427,11 @@ def test_headline_and_papers_are_computed(tmp_path):
     assert "**0 robust disagreements** of our reconstruction" in head and "**0 inconclusive**" in head
     csv = tmp_path / "papers.csv"
     csv.write_text("slug,title,bibkey\n02-x,Paper X,key-x\n03-z,Paper Z,\n")
+    (tmp_path / "references.bib").write_text("@article{key-x,\n  author = {A. Author},\n  title = {Paper X}\n}\n")
     table = book.papers_markdown(csv, reports)
     assert "| 02 | Paper X {cite:p}`key-x` | {doc}`Page <../notebooks/02-x>`: 2 of 3 checkable" in table
+    (tmp_path / "references.bib").write_text("@misc{key-x,\n  title = {Paper X}\n}\n")  # no author: no cite
+    assert "| 02 | Paper X | {doc}" in book.papers_markdown(csv, reports)
     assert "| 03 | Paper Z | not reproduced yet |" in table
 
 

@@ -484,6 +484,14 @@ class Claim:
         labels = rob.labels or ("",) * len(rob.values)
         return [v for v, lab in zip(rob.values, labels, strict=True) if _compatible(lab, reading)]
 
+    def _reading_range(self, rob) -> dict:
+        """``{"reading_range": [lo, hi]}`` of a number's points in the row's reading where readings split the box."""
+        if self.kind != "number" or rob.values is None or not rob.labels or not self.reading:
+            return {}
+        x = np.array([float(v) for v in self._box(self.reading, rob)], dtype=float)
+        x = x[np.isfinite(x)]
+        return {"reading_range": [float(x.min()), float(x.max())]} if x.size else {}
+
     def _share(self, reading) -> float | None:
         """Share of the box reproducing the row under ``reading`` (None where it has no box); memoised per reading."""
         if reading not in self._memo:
@@ -757,10 +765,11 @@ class Claim:
         if self.robustness is not None:
             rob = self.robustness.to_dict()
             rob |= {"share": share, "reachable": self.reachable(), "searched": self._searched()}
+            rob |= self._reading_range(self.robustness)
             if self._capped():
                 rob["capped"] = self.held is None
                 if self.held is not None:
-                    rob["held"] = self.held.to_dict()
+                    rob["held"] = self.held.to_dict() | self._reading_range(self.held)
             out["robustness"] = rob
         if self.calibration is not None:
             out["calibration"] = self.calibration.to_dict()

@@ -244,7 +244,10 @@ def _robustness_text(rob: dict) -> str:
                      f"{rob['search'].get('points', 0)} points")
     if "range" in rob:
         lo, hi = rob["range"]
-        found.append(f"range [{lo:.4g}, {hi:.4g}]")
+        found.append(f"range [{lo:.4g}, {hi:.4g}] over every reading")
+        if "reading_range" in rob:
+            lo, hi = rob["reading_range"]
+            found.append(f"[{lo:.4g}, {hi:.4g}] in the reading that decides")
     if "fraction" in rob and rob.get("share") is None:
         found.append(f"holds in {100 * rob['fraction']:.0f} % of the samples")
     if rob.get("flips_at"):
@@ -548,9 +551,18 @@ def finding_comparison(rec: dict) -> str:
         lo, hi = cal["fits"]
         return (f"matched only with a fitted {cal['quantity']} of {lo:.3g} to {hi:.3g} {cal['unit']}, outside its "
                 f"plausible {cal['low']:g}-{cal['high']:g} {cal['unit']}")
+    held = (rec.get("robustness") or {}).get("held") or {}
+    fitted = " with the fitted constant" if rec.get("rests_on") and held else ""
     if _is_predicate(rec):
-        return f"the paper: it {_printed_text(rec)}; ours: it {_value_text(rec, shown_value(rec))}"
-    return f"printed {_printed_text(rec)}, ours {_value_text(rec, shown_value(rec))}"
+        out = f"the paper: it {_printed_text(rec)}; ours{fitted}: it {_value_text(rec, shown_value(rec))}"
+        if fitted and "fraction" in held:
+            out += f"; held inside its plausible range, it holds in {share_text(held['fraction'])} of the box"
+        return out
+    out = f"printed {_printed_text(rec)}, ours{fitted} {_value_text(rec, shown_value(rec))}"
+    if fitted and "range" in held:  # the verdict rests on both boxes: show the one a reader may trust more
+        lo, hi = (format_like(rec["published"], v) for v in held.get("reading_range", held["range"]))
+        out += f"; held inside its plausible range, {lo} to {hi}{_unit_text(rec)}"
+    return out
 
 
 #: a finding that qualifies a conclusion without deciding it (``caveats`` of conclusions.csv), with its article
@@ -742,8 +754,8 @@ def verdict_html(records: list[dict], paper: str, title: str, diagnoses_href: st
             rob = r.get("robustness") or {}
             if r.get("calibration"):  # the comparison names the fit and its plausible range: the verdict's basis
                 pass
-            elif "range" in rob:
-                lo, hi = (format_like(r["published"], v) for v in rob["range"])
+            elif "range" in rob:  # in the reading the verdict is judged in, where readings split the box
+                lo, hi = (format_like(r["published"], v) for v in rob.get("reading_range", rob["range"]))
                 extra = f" (swept {lo} to {hi}{_unit_text(r)})"
             if r.get("share") is not None and not r.get("calibration"):
                 extra += f", reproduced {box_phrase(r['share'])}"
