@@ -123,6 +123,38 @@ _FROM_SUP = str.maketrans("⁰¹²³⁴⁵⁶⁷⁸⁹⁻", "0123456789-")
 _E_NUMBER = re.compile(r"(?<![\w.])(-?\d+(?:\.\d+)?)[eE]([+-]?)0*(\d+)(?![\w]|\.\d)")
 
 
+#: a one-letter symbol with an ASCII subscript (K_Hn, A_u, L_C), then an optional power (A_u^2)
+_SUBSCRIPT = re.compile(r"(?<![\w.])([A-Za-z])_(\{[^{}]+\}|[A-Za-z0-9]+)(?:\^(-?\d+))?(?![\w])")
+
+
+def symbols_html(text: str) -> str:
+    """``text`` HTML-escaped, with the ASCII symbols of the notes typeset: ``K_Hn`` as K<sub>Hn</sub>.
+
+    Only a single letter takes a subscript (identifiers such as ``peak_power`` are left alone), and a power
+    after it a superscript.
+
+    Parameters
+    ----------
+    text : str
+        Prose with ASCII symbols.
+
+    Returns
+    -------
+    str
+        HTML.
+
+    Examples
+    --------
+    >>> symbols_html("K_H = K_Hn; -K_c0 K_eq/A_u^2 < 1, not peak_power")
+    'K<sub>H</sub> = K<sub>Hn</sub>; -K<sub>c0</sub> K<sub>eq</sub>/A<sub>u</sub><sup>2</sup> &lt; 1, not peak_power'
+    """
+    def sub(m: re.Match) -> str:
+        power = f"<sup>{m.group(3)}</sup>" if m.group(3) else ""
+        return f"{m.group(1)}<sub>{m.group(2).strip('{}')}</sub>{power}"
+
+    return _SUBSCRIPT.sub(sub, html.escape(text))
+
+
 def times_ten(text: str) -> str:
     """``text`` with each number in E notation written as a power of ten.
 
@@ -334,7 +366,7 @@ def claims_table_html(records: list[dict], paper: str) -> str:
             f'<tr id="{claim_anchor(paper, rec["id"])}" class="mr-row mr-ev-{ev}">'
             f'<td class="mr-id" data-label="id"><a href="#{claim_anchor(paper, rec["id"])}">'
             f'{html.escape(rec["id"]).replace(".", ".<wbr>")}</a></td>'
-            f'<td class="mr-q" data-label="quantity"><details><summary>{html.escape(rec["quantity"])}'
+            f'<td class="mr-q" data-label="quantity"><details><summary>{symbols_html(rec["quantity"])}'
             f'</summary>{"".join(details)}</details></td>'
             f'<td class="mr-num" data-label="printed">{html.escape(pretty_printed(rec["published"]))}{unit_txt}</td>'
             f'<td class="mr-num" data-label="ours">{html.escape(ours)}</td>'
@@ -732,7 +764,7 @@ def verdict_html(records: list[dict], paper: str, title: str, diagnoses_href: st
                          f'<strong>{counts[k]}</strong> {glossary_link(evidence_label(k, counts[k], long=True))}'
                          "</span>")
     body = [f'<div class="admonition {kind} mr-verdict"><p class="admonition-title">{html.escape(title)}</p>']
-    body += [f'<p class="mr-bottom-line">{html.escape(s)}</p>' for s in bottom_line(records, conclusions)]
+    body += [f'<p class="mr-bottom-line">{symbols_html(s)}</p>' for s in bottom_line(records, conclusions)]
     body.append(f'<p class="mr-chips">{" ".join(chips)}</p>')
     findings = [r for r in records if r["status"] in ("discrepancy", "inconclusive", "FAILED")
                 and not (r.get("same_as") and r["status"] != "FAILED")]
@@ -766,8 +798,8 @@ def verdict_html(records: list[dict], paper: str, title: str, diagnoses_href: st
             rest = note[len(why):].strip() if note.startswith(why) else note  # only what the line does not say
             more = (f"<details><summary>more</summary><p>{html.escape(rest)}</p></details>"
                     if rest and note != why.strip() else "")
-            body.append(f'<li>{_badge(ev)} <a href="#{claim_anchor(paper, r["id"])}">{html.escape(head)}</a>: '
-                        f"{html.escape(why)}{more}</li>")
+            body.append(f'<li>{_badge(ev)} <a href="#{claim_anchor(paper, r["id"])}">{symbols_html(head)}</a>: '
+                        f"{symbols_html(why)}{more}</li>")
         body.append("</ul></details>" if len(findings) > FINDINGS_SHOWN + 1 else "</ul>")
     body.append("</div>")
     return "".join(body)
