@@ -362,6 +362,10 @@ def claims_table_html(records: list[dict], paper: str) -> str:
         ours = format_like(rec["published"], value) + (unit_txt if value is not None and value != "" else "")
         share = (f"<br><span class='mr-share'>{share_text(rec['share'])} of box</span>"
                  if rec.get("share") is not None else "")
+        rob = rec.get("robustness") or {}
+        if "range" in rob and not rec.get("calibration") and not _is_predicate(rec):  # the box, not one point
+            lo, hi = (format_like(rec["published"], v) for v in rob.get("reading_range", rob["range"]))
+            ours += f"\n(box: {lo} to {hi})"
         out.append(
             f'<tr id="{claim_anchor(paper, rec["id"])}" class="mr-row mr-ev-{ev}">'
             f'<td class="mr-id" data-label="id"><a href="#{claim_anchor(paper, rec["id"])}">'
@@ -369,7 +373,7 @@ def claims_table_html(records: list[dict], paper: str) -> str:
             f'<td class="mr-q" data-label="quantity"><details><summary>{symbols_html(rec["quantity"])}'
             f'</summary>{"".join(details)}</details></td>'
             f'<td class="mr-num" data-label="printed">{html.escape(pretty_printed(rec["published"]))}{unit_txt}</td>'
-            f'<td class="mr-num" data-label="ours">{html.escape(ours)}</td>'
+            f'<td class="mr-num" data-label="ours">{html.escape(ours).replace(chr(10), "<br>")}</td>'
             f'<td data-label="status">{_badge(ev)}{share}</td>'
             f"<td class='mr-basis' data-label='basis'>{_BASIS_SHORT.get(rec.get('basis', ''), '')}</td></tr>"
         )
