@@ -207,8 +207,8 @@ def format_like(published: str, value) -> str:
     --------
     >>> format_like("12.34", 12.34437), format_like("7.19×10^6", 7185123.0), format_like("8.63e-13", 8.6376e-13)
     ('12.344', '7.185×10⁶', '8.638e-13')
-    >>> format_like("100", 99.96), format_like("true", False), format_like("1.5", None)
-    ('100.0', 'false', '–')
+    >>> format_like("100", 99.96), format_like("true", False), format_like("1.5", None), format_like("206000", 114e3)
+    ('100.0', 'false', '–', '114000')
     """
     if value is None or value == "":
         return "–"
@@ -236,6 +236,8 @@ def format_like(published: str, value) -> str:
         if text[m.start()] in "eE":
             return f"{body}e{exp}"
         return f"{body}×10{str(exp).translate(_SUP)}"
+    if decimals == 0 and mantissa_text.rstrip().endswith("000"):  # 206000: its zeros place digits, no decimal
+        return f"{x:.0f}"
     return f"{x:.{decimals + 1}f}"
 
 
