@@ -56,6 +56,7 @@ References
   Feedback Theory: Fundamentals and Applications*, 2nd ed., CRC Press.
 """
 
+from .arithmetic import OuterInner, add, feedback, multiply, outer_inner, pairs
 from .bounds import (
     Bounds,
     bound,
@@ -81,7 +82,20 @@ from .design import (
     design_prefilter,
     nominal_loop,
 )
-from .examples import Problem, Solution, qftex1, qftex1_plants, qftex2, qftex3, qftex5, qftex6, qftex8, qftex11, solve
+from .examples import (
+    Problem,
+    Solution,
+    qftex1,
+    qftex1_plants,
+    qftex2,
+    qftex3,
+    qftex5,
+    qftex6,
+    qftex8,
+    qftex8_inner,
+    qftex11,
+    solve,
+)
 from .frequency import check_omega, db, freqresp, magnitude_spec, nichols_coordinates, tf_coefficients
 from .plants import Templates, grid, measured_frequencies, plant_set, templates
 from .plot import plot_bounds, plot_nichols, plot_worst_case
@@ -99,13 +113,14 @@ from .specs import (
 from .verification import Verification, critical_frequencies, verify
 
 __all__ = [
-    "BandedWeight", "Bounds", "ControllerDesign", "KINDS", "NAMED_STRUCTURES", "PrefilterDesign", "Problem", "Solution",
-    "Spec", "Structure", "Templates", "Verification", "as_structure", "bound", "bound_violation", "check_omega",
-    "closed_loop", "compute_bounds", "control_effort_bound", "controller_tf", "critical_frequencies", "db",
-    "design_controller", "design_frequencies", "design_prefilter", "disk_worst", "freqresp", "grid",
-    "input_disturbance_bound", "intersect", "lft_bound", "lft_coefficients", "magnitude_spec",
-    "margins_from_stability_spec", "measured_frequencies", "meets_bounds", "nichols_coordinates", "noise_bound",
-    "nominal_loop", "plant_set", "plot_bounds", "plot_nichols", "plot_worst_case", "qftex1", "qftex11", "qftex1_plants",
-    "qftex2", "qftex3", "qftex5", "qftex6", "qftex8", "radius_values", "sensitivity_bound", "solve", "spec_bound",
-    "stability_bound", "stability_spec_from_margins", "templates", "tf_coefficients", "tracking_bound", "verify",
+    "BandedWeight", "Bounds", "ControllerDesign", "KINDS", "NAMED_STRUCTURES", "OuterInner", "PrefilterDesign",
+    "Problem", "Solution", "Spec", "Structure", "Templates", "Verification", "add", "as_structure", "bound",
+    "bound_violation", "check_omega", "closed_loop", "compute_bounds", "control_effort_bound", "controller_tf",
+    "critical_frequencies", "db", "design_controller", "design_frequencies", "design_prefilter", "disk_worst",
+    "feedback", "freqresp", "grid", "input_disturbance_bound", "intersect", "lft_bound", "lft_coefficients",
+    "magnitude_spec", "margins_from_stability_spec", "measured_frequencies", "meets_bounds", "multiply",
+    "nichols_coordinates", "noise_bound", "nominal_loop", "outer_inner", "pairs", "plant_set", "plot_bounds",
+    "plot_nichols", "plot_worst_case", "qftex1", "qftex11", "qftex1_plants", "qftex2", "qftex3", "qftex5", "qftex6",
+    "qftex8", "qftex8_inner", "radius_values", "sensitivity_bound", "solve", "spec_bound", "stability_bound",
+    "stability_spec_from_margins", "templates", "tf_coefficients", "tracking_bound", "verify",
 ]

@@ -15,6 +15,8 @@
   per-plant weights and a disk of uncertainty per plant.
 - :func:`qftex8`: the outer stage of an outer-inner cascaded design, with a general-form
   (``genbnds``) output-disturbance specification over the products of two plant sets.
+- :func:`qftex8_inner`: its inner stage, the inner controller designed against both loops' specifications
+  (template arithmetic, :func:`~mechrepro.qft.arithmetic.outer_inner`).
 - :func:`qftex11`: active vibration isolation: a measured (FRD) plant.
 - :func:`qftex5`: the ACC benchmark ``k/(s²(s² + 2k))``, ``k ∈ [0.5, 2]``, a plant set
   with undamped modes; ``|T| <= 2.25``.
@@ -42,6 +44,7 @@ from dataclasses import dataclass, field
 import control
 import numpy as np
 
+from .arithmetic import outer_inner
 from .bounds import Bounds, compute_bounds
 from .design import ControllerDesign, PrefilterDesign, design_controller, design_prefilter
 from .frequency import check_omega
@@ -49,8 +52,8 @@ from .plants import Templates, plant_set
 from .specs import Spec
 from .verification import Verification, verify
 
-__all__ = ["Problem", "Solution", "qftex1", "qftex1_plants", "qftex2", "qftex3", "qftex5", "qftex6", "qftex8", "qftex11",
-           "solve"]
+__all__ = ["Problem", "Solution", "qftex1", "qftex1_plants", "qftex2", "qftex3", "qftex5", "qftex6", "qftex8",
+           "qftex8_inner", "qftex11", "solve"]
 
 
 @dataclass(frozen=True, eq=False)
@@ -627,4 +630,62 @@ def qftex8(omega: Sequence[float] = (0.1, 1.0, 5.0, 10.0, 15.0, 25.0, 50.0, 500.
     specs = (Spec("stability", 1.2), Spec("general", W2, band=(0.0, 10.0), coefficients=disturbance))
     G = control.tf([2.0488e14], [1.0, 2.0053e5, 4.106052e9, 5.304e11])
     return Problem("qftex8", plants, specs, published={"G": G, "k": k},
+                   reference="Borghesani, Chait, Yaniv (2003), QFT Toolbox User's Guide, ch. 5 Example 8; qftex8.m")
+
+
+def qftex8_inner(omega: Sequence[float] = (0.1, 1.0, 5.0, 10.0, 15.0, 25.0, 50.0, 500.0)) -> Problem:
+    """The inner stage of the QFT toolbox's outer-inner cascaded design ``qftex8``.
+
+    With the outer stage's nominal loop ``L10 = C10 P10`` fixed (the demo's ``C10``, see :func:`qftex8`), the
+    inner controller ``G2`` is designed on the nominal loop ``P20 G2`` against four specifications of both
+    loops, each a bilinear function of ``G2`` (:func:`~mechrepro.qft.arithmetic.outer_inner`); the outer
+    controller is then ``G1 = C10 (1 + G2 P20)/(G2 P20)``. The demo builds the same sets with ``multmpl``
+    and ``genbnds``; its output-disturbance ``B = A multmpl(P2, P1/P1, 2)`` orders the cases inner-slowest
+    while its ``C`` and ``D`` are outer-slowest, so its bounds pair the gains of numerator and denominator
+    differently; here each case keeps one ``(P1, P2)`` pair throughout, as the manual's formula (p. 5-14).
+
+    Parameters
+    ----------
+    omega : sequence of float
+        Design frequencies [rad/s] (the demo's ``w``).
+
+    Returns
+    -------
+    Problem
+        Templates of the 70 equivalent inner plants (the 14 outer plants of :func:`qftex8` times the 5 gains
+        ``P2 = k``, ``k`` in ``linspace(1, 10, 5)``; nominal ``a = 1, b = 20, k = 1``); specs ``inner_margins``
+        ``|P2 G2/(1 + P2 G2)| <= 1.2`` and ``outer_margins`` ``|L1/(1 + L1)| <= 1.2`` at all frequencies,
+        ``output_disturbance`` ``|Y/D| <= |W2|`` for ω <= 10 rad/s (the demo's ``wbd3``) and
+        ``input_disturbance`` ``|Y/V| <= 0.01`` for ω <= 50 rad/s (``wbd4``). ``published["G"]`` is the demo's
+        ``C20 = 4e9/(s² + 200400 s + 8e7)``, ``published["G1"]`` the outer controller it implies,
+        ``published["C10"]`` the outer stage's controller and ``published["cascade"]`` the
+        :class:`~mechrepro.qft.arithmetic.OuterInner` (its ``stable(G2)`` checks the whole cascade).
+
+    References
+    ----------
+    Borghesani, Chait and Yaniv (2003), ch. 5 Example 8 (p. 5-12 to 5-14); ``qftex8.m``.
+
+    Examples
+    --------
+    >>> pb = qftex8_inner()
+    >>> pb.plants.n_plants, [sp.name.split()[0] for sp in pb.specs]
+    (70, ['inner_margins', 'outer_margins', 'output_disturbance', 'input_disturbance'])
+    >>> pb.published["G1"].num[0][0].round(0).tolist(), pb.published["G1"].den[0][0].round(6).tolist()
+    ([51220.0], [1.0, 130.0])
+    """
+    s = control.tf("s")
+    a_s, b_s = np.linspace(1, 5, 5), np.linspace(20, 30, 3)
+    outer = ([(a, b_s[0]) for a in a_s] + [(a, b_s[2]) for a in a_s] + [(a_s[0], b) for b in b_s[1:]]
+             + [(a_s[4], b) for b in b_s[1:]])
+    P1 = [control.tf([1.0], [1.0, a + b, a * b]) for a, b in outer]
+    P2 = [control.tf([k], [1.0]) for k in np.linspace(1, 10, 5)]
+    C10 = control.tf([2.0488e14], [1.0, 2.0053e5, 4.106052e9, 5.304e11])
+    cascade = outer_inner(P1, P2, C10 * P1[0], check_omega(omega))
+    W2 = 0.02 * (s ** 3 + 64 * s ** 2 + 748 * s + 2400) / (s ** 2 + 14.4 * s + 169)
+    specs = (cascade.spec("inner_margins", 1.2), cascade.spec("outer_margins", 1.2),
+             cascade.spec("output_disturbance", W2, band=(0.0, 10.0)),
+             cascade.spec("input_disturbance", 0.01, band=(0.0, 50.0)))
+    G2 = control.tf([4e9], [1.0, 200400.0, 8e7])
+    return Problem("qftex8_inner", cascade.templates, specs,
+                   published={"G": G2, "G1": cascade.outer_controller(G2), "C10": C10, "cascade": cascade},
                    reference="Borghesani, Chait, Yaniv (2003), QFT Toolbox User's Guide, ch. 5 Example 8; qftex8.m")

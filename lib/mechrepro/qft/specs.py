@@ -302,6 +302,9 @@ class Spec:
         [rad/s]; the specification is ``|(A + B G)/(C + D G)| <= δ`` for the controller ``G`` (the toolbox's
         ``genbnds``/``chkgen``, ptype 10). Bounds (:func:`~mechrepro.qft.bounds.spec_bound`), verification
         and the design search all check it.
+    label : str, optional
+        The specification's name in verification reports (default from the kind, see :attr:`name`): needed
+        to tell apart several specifications of one kind, e.g. the general-form specs of a cascade.
 
     Raises
     ------
@@ -328,8 +331,11 @@ class Spec:
     hardware: object = None
     plant_weights: np.ndarray | None = None
     coefficients: object = None
+    label: str | None = None
 
     def __post_init__(self):
+        if self.label is not None and not (isinstance(self.label, str) and self.label.strip()):
+            raise ValueError(f"label must be a non-empty string, got {self.label!r}")
         if (self.kind == "general") != (self.coefficients is not None):
             raise ValueError("a general spec needs coefficients(P, omega) -> (A, B, C, D), and only it takes them")
         if self.coefficients is not None and not callable(self.coefficients):
@@ -363,8 +369,8 @@ class Spec:
 
     @property
     def name(self) -> str:
-        """The name of the specification in verification reports (e.g. ``'stability |T| (dB)'``)."""
-        return KINDS[self.kind][0]
+        """The name of the specification in verification reports (e.g. ``'stability |T| (dB)'``, or its label)."""
+        return self.label if self.label is not None else KINDS[self.kind][0]
 
     @property
     def frequency_range(self) -> tuple[float, float]:

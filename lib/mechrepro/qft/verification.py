@@ -376,6 +376,9 @@ def _general_closed_loop(sp: Spec, P: np.ndarray, G: np.ndarray, w: np.ndarray) 
     """``(A + B G)/(C + D G)`` (n_w, n_p) of a general spec, its coefficients evaluated frequency by frequency."""
     out = np.empty(P.shape, complex)
     with np.errstate(all="ignore"):
+        if getattr(sp.coefficients, "vectorised", False):  # coefficients(P (n_w, n_p), omega (n_w,)) at once
+            A, B, C, D = (np.broadcast_to(np.asarray(c, complex), P.shape) for c in sp.coefficients(P, w))
+            return (A + B * G[:, None]) / (C + D * G[:, None])
         for k, wk in enumerate(w):
             A, B, C, D = (np.broadcast_to(np.asarray(c, complex), P.shape[1:]) for c in sp.coefficients(P[k], float(wk)))
             out[k] = (A + B * G[k]) / (C + D * G[k])
