@@ -30,6 +30,9 @@ for *every* plant of an uncertainty set, with the least "cost of feedback"
 6. **Plots** (:mod:`~mechrepro.qft.plot`): :func:`plot_nichols`,
    :func:`plot_bounds`, :func:`plot_worst_case`.
 
+:mod:`~mechrepro.qft.arithmetic` combines plant sets (:func:`multiply`, :func:`add`, :func:`feedback`: the
+toolbox's template arithmetic) and sets up the inner stage of an outer-inner cascade (:func:`outer_inner`).
+
 :mod:`~mechrepro.qft.examples` holds published problems (the QFT toolbox's
 ``qftex1``, ``qftex2`` and the ACC benchmark ``qftex5``) and
 :func:`~mechrepro.qft.examples.solve`, the whole pipeline in one call.

@@ -585,8 +585,8 @@ def qftex8(omega: Sequence[float] = (0.1, 1.0, 5.0, 10.0, 15.0, 25.0, 50.0, 500.
     The outer loop ``G1`` is designed first with the inner loop open, on the outer plant ``P1`` alone for the
     margins and on the products ``P1 P2`` for output-disturbance rejection: the demo's
     ``genbnds(10, wbd2, W2, 1, 0, 1, multmpl(P1, P2, 2), P1(1,1,1))``, i.e.
-    ``|1/(1 + P1 P2 G1)| <= |W2|``. The inner stage (bounds on ``G2`` from the closed outer loop) needs the
-    toolbox's template arithmetic, which is not provided.
+    ``|1/(1 + P1 P2 G1)| <= |W2|``. The inner stage (bounds on ``G2`` from the closed outer loop) is
+    :func:`qftex8_inner`.
 
     Parameters
     ----------
@@ -641,8 +641,10 @@ def qftex8_inner(omega: Sequence[float] = (0.1, 1.0, 5.0, 10.0, 15.0, 25.0, 50.0
     loops, each a bilinear function of ``G2`` (:func:`~mechrepro.qft.arithmetic.outer_inner`); the outer
     controller is then ``G1 = C10 (1 + G2 P20)/(G2 P20)``. The demo builds the same sets with ``multmpl``
     and ``genbnds``; its output-disturbance ``B = A multmpl(P2, P1/P1, 2)`` orders the cases inner-slowest
-    while its ``C`` and ``D`` are outer-slowest, so its bounds pair the gains of numerator and denominator
-    differently; here each case keeps one ``(P1, P2)`` pair throughout, as the manual's formula (p. 5-14).
+    while its ``C`` and ``D`` are outer-slowest. Paired element by element as written, a case's numerator
+    gain would be up to 10 times its denominator's, and for some cases ``|B/D|``, the closed loop at high
+    ``|L20|``, exceeds ``|W2|`` at every bound frequency, so that no loop could meet the bound; here each case
+    keeps one ``(P1, P2)`` pair throughout, as the manual's formula (p. 5-14).
 
     Parameters
     ----------
