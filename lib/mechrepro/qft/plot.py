@@ -88,6 +88,45 @@ def _sheet(phase_deg):
     return np.where(np.isclose(p % 360.0, 0.0) & (p >= 0), 0.0, (p % 360.0) - 360.0)
 
 
+# Where a frequency label may go around its mark: offset [points] and alignment, tried in this order.
+_LABEL_SPOTS = ((4, 4, "left", "bottom"), (4, -4, "left", "top"), (-4, 4, "right", "bottom"),
+                (-4, -4, "right", "top"), (0, 7, "center", "bottom"), (0, -7, "center", "top"))
+
+
+def _renderer(fig):
+    """A renderer of the figure after its layout has run (an Agg canvas is attached to a bare Figure)."""
+    if not hasattr(fig.canvas, "get_renderer"):
+        from matplotlib.backends.backend_agg import FigureCanvasAgg
+
+        FigureCanvasAgg(fig)
+    engine = fig.get_layout_engine()
+    if engine is not None:  # settle the axes' size first: labels are placed in display coordinates
+        engine.execute(fig)
+    return fig.canvas.get_renderer()
+
+
+def _place_labels(ax, x, y, texts, fontsize: float = 7.0) -> list:
+    """Label points with texts that neither overlap one another nor leave the axes: each label tries the spots of
+    ``_LABEL_SPOTS`` around its point and is left out (the point stays marked) when none is free."""
+    renderer = _renderer(ax.figure)
+    frame = ax.get_window_extent(renderer)
+    placed, boxes = [], []
+    for xi, yi, text in zip(x, y, texts, strict=True):
+        if not (np.isfinite(xi) and np.isfinite(yi)):
+            continue
+        for dx, dy, ha, va in _LABEL_SPOTS:
+            a = ax.annotate(text, (xi, yi), textcoords="offset points", xytext=(dx, dy), ha=ha, va=va,
+                            fontsize=fontsize, annotation_clip=True)
+            box = a.get_window_extent(renderer)
+            inside = (box.x0 >= frame.x0 and box.x1 <= frame.x1 and box.y0 >= frame.y0 and box.y1 <= frame.y1)
+            if inside and not any(box.overlaps(b) for b in boxes):
+                placed.append(a)
+                boxes.append(box)
+                break
+            a.remove()
+    return placed
+
+
 def plot_nichols(tpl: Templates | None = None, bounds: Bounds | None = None, loop=None, *, controller=None,
                  omega=None, omega_marks=None, mcircles=(-12.0, -6.0, -3.0, 0.0, 1.0, 2.0, 3.0, 6.0, 12.0),
                  shade: bool = False, wrap: bool | None = None, ax=None):
@@ -109,7 +148,9 @@ def plot_nichols(tpl: Templates | None = None, bounds: Bounds | None = None, loo
         Frequencies of the loop curve [rad/s] (default 500 log-spaced points from a decade below the lowest
         template/bound frequency to a decade above the highest).
     omega_marks : array_like, optional
-        Frequencies marked on the loop [rad/s] (default the template and bound frequencies).
+        Frequencies marked on the loop [rad/s] (default the template and bound frequencies). Each mark is
+        labelled with its frequency where a label fits: labels are placed around their marks so that no two
+        overlap and none leaves the axes, and a label with no free place is left out.
     mcircles : sequence of float
         Closed-loop magnitudes of the M-circles [dB] (``control.nichols_grid``); empty for none.
     shade : bool
@@ -201,8 +242,7 @@ def plot_nichols(tpl: Templates | None = None, bounds: Bounds | None = None, loo
             ph_ref = np.interp(np.log(marks), np.log(w_line), ph)
             pm = sheet(pm + 360.0 * np.round((ph_ref - pm) / 360.0))
             ax.plot(pm, mm, "o", color="k", ms=4)
-            for x, y_, wv in zip(pm, mm, marks, strict=True):
-                ax.annotate(f"{wv:g}", (x, y_), textcoords="offset points", xytext=(4, 4), fontsize=7)
+            mark_labels = (pm, mm, [f"{wv:g}" for wv in marks])
     ax.set_xlabel("open-loop phase (deg)")
     ax.set_ylabel("open-loop gain (dB)")
     ax.set_xlim(-360, 0)
@@ -210,6 +250,8 @@ def plot_nichols(tpl: Templates | None = None, bounds: Bounds | None = None, loo
     ax.relim()
     ax.autoscale(axis="y")
     ax.grid(True, lw=0.3, alpha=0.5)
+    if Lfun is not None and marks.size:
+        _place_labels(ax, *mark_labels)
     if labelled or Lfun is not None:
         ax.legend(fontsize=7, loc="best")
     return ax
