@@ -84,6 +84,7 @@ from .design import (
     design_frequencies,
     design_prefilter,
     nominal_loop,
+    shape_prefilter,
 )
 from .examples import (
     Problem,
@@ -124,6 +125,6 @@ __all__ = [
     "magnitude_spec", "margins_from_stability_spec", "measured_frequencies", "meets_bounds", "multiply",
     "nichols_coordinates", "noise_bound", "nominal_loop", "outer_inner", "pairs", "plant_set", "plot_bounds",
     "plot_nichols", "plot_worst_case", "qftex1", "qftex11", "qftex1_plants", "qftex2", "qftex3", "qftex5", "qftex6",
-    "qftex8", "qftex8_inner", "radius_values", "sensitivity_bound", "solve", "spec_bound", "stability_bound",
-    "stability_spec_from_margins", "templates", "tf_coefficients", "tracking_bound", "verify",
+    "qftex8", "qftex8_inner", "radius_values", "sensitivity_bound", "shape_prefilter", "solve", "spec_bound",
+    "stability_bound", "stability_spec_from_margins", "templates", "tf_coefficients", "tracking_bound", "verify",
 ]

@@ -55,11 +55,11 @@ from .bounds import Bounds, intersect, spec_bound
 from .controllers import Structure, as_structure
 from .frequency import check_omega, db, freqresp, magnitude_spec, nichols_coordinates, tf_coefficients
 from .plants import Templates
-from .specs import disk_worst, radius_values
+from .specs import Spec, closed_loop, disk_worst, radius_values
 from .verification import Verification, critical_frequencies, verify
 
 __all__ = ["ControllerDesign", "PrefilterDesign", "design_controller", "design_prefilter", "design_frequencies",
-           "nominal_loop"]
+           "nominal_loop", "shape_prefilter"]
 
 
 def nominal_loop(tpl: Templates, G, omega=None) -> np.ndarray:
@@ -692,7 +692,7 @@ def _parameters(st: Structure, x) -> dict:
 
 @dataclass(frozen=True, eq=False)
 class PrefilterDesign:
-    """Result of :func:`design_prefilter`: the prefilter and its tracking margin per frequency.
+    """Result of :func:`design_prefilter` or :func:`shape_prefilter`: the prefilter and its margin per frequency.
 
     Built by :func:`design_prefilter`; the constructor does not check its arguments.
 
@@ -745,7 +745,7 @@ class PrefilterDesign:
             frequency [rad/s], and the size of the grid.
         """
         p = ", ".join(f"{k} = {v:.6g}" for k, v in self.params.items())
-        return (f"QFT prefilter ({self.structure}, {'met' if self.success else 'NOT MET'}): {p}; worst tracking "
+        return (f"QFT prefilter ({self.structure}, {'met' if self.success else 'NOT MET'}): {p}; worst "
                 f"margin {self.worst_margin:.3f} dB at {self.worst_omega:.4g} rad/s over {self.omega.size} "
                 "frequencies")
 
@@ -856,3 +856,154 @@ def design_prefilter(plants, G, upper, lower, omega, *, structure: str = "second
     tol = float(nonnegative("tol_db", tol_db))
     return PrefilterDesign(F=F, structure=structure, params=params, omega=w, margins=m,
                            success=bool(m.min() >= -tol))
+
+
+def _spec_closed_loops(plants, G, sp, w: np.ndarray) -> np.ndarray:
+    """|X_i(jω)| [dB] (n_w, n_p) of one specification's closed loop for every plant (disk worst case included)."""
+    P = plants.response(w) if isinstance(plants, Templates) else np.column_stack([freqresp(t, w) for t in plants])
+    Gw = freqresp(G, w)[:, None]
+    with np.errstate(all="ignore"):
+        if sp.kind == "general":
+            cl = np.empty(P.shape, complex)
+            for k, x in enumerate(w):
+                A, B, C, D = (np.broadcast_to(np.asarray(c, complex), P.shape[1:])
+                              for c in sp.coefficients(P[k], float(x)))
+                cl[k] = (A + B * Gw[k]) / (C + D * Gw[k])
+            return db(cl)
+        if sp.radius is not None:
+            return db(disk_worst(sp.kind, P, np.ones_like(P), Gw, np.ones_like(Gw),
+                                 radius_values(sp.radius, w, P.shape[1])))
+        return db(closed_loop(sp.kind, P, P * Gw))
+
+
+def shape_prefilter(plants, G, specs, omega, *, structure: str = "first-order", n_omega: int = 200,
+                    tol_db: float = 0.01) -> PrefilterDesign:
+    """Prefilter design for any closed loop it enters, the toolbox's ``pfshape(ptype, ...)``.
+
+    With the controller ``G`` given, ``F`` must bring ``|F X_i(jω)|`` within every specification for every
+    plant: below the upper limit of each spec with ``prefiltered=True`` (any kind, per-plant weights and
+    disks included), and between the models of a tracking spec. Without tracking, the prefilter with the
+    widest bandwidth that meets them all is returned (a slower prefilter meets an upper limit more easily:
+    the least sluggish one is wanted); with tracking, the one with the largest worst margin (as
+    :func:`design_prefilter`).
+
+    Parameters
+    ----------
+    plants : Templates or sequence of control LTI
+        The plant set.
+    G : control LTI
+        The controller.
+    specs : sequence of Spec
+        The specifications; those neither prefiltered nor tracking are ignored (``F`` does not enter them).
+    omega : array_like
+        Frequencies [rad/s] of the check (the toolbox's ``w``): ``n_omega`` log-spaced ones from the lowest
+        to the highest, plus these, each spec checked inside its own band.
+    structure : str
+        ``"first-order"`` ``F = a/(s + a)`` or ``"second-order"`` ``F = ω_n²/(s² + 2ζω_n s + ω_n²)``.
+    n_omega : int
+        Density of the check grid.
+    tol_db : float
+        Tolerance [dB] of the verdict.
+
+    Returns
+    -------
+    PrefilterDesign
+        ``margins`` per frequency: the least, over the specs that apply there, of the limit minus the worst
+        plant's ``|F X_i|`` [dB] (and ``|F X_i|`` minus the lower model for tracking); ``success`` if the
+        worst is at least ``-tol_db``.
+
+    Raises
+    ------
+    ValueError
+        For no spec that involves the prefilter, a spec object of the wrong type, a bad ``omega``,
+        ``n_omega`` or ``tol_db``, or an unknown structure.
+
+    References
+    ----------
+    Borghesani, Chait and Yaniv (2003), *QFT Toolbox User's Guide*, ch. 3 ("Design (Pre-Filter Shaping)"),
+    ch. 7 (``pfshape``, its ptype table) and ch. 5 Example 9 (``pfshape(4, ...)``, a control-effort limit).
+
+    Examples
+    --------
+    >>> from mechrepro.qft.specs import Spec
+    >>> s = control.tf("s")
+    >>> plants, G = [10 / (s * (s + 1)), 20 / (s * (s + 1))], 2 * (s + 1) / (s / 50 + 1)
+    >>> pre = shape_prefilter(plants, G, [Spec("control_effort", 3.0, prefiltered=True)], [0.1, 1000.0])
+    >>> pre.success, pre.structure
+    (True, 'first-order')
+    """
+    specs = list(specs)
+    for sp in specs:
+        if not isinstance(sp, Spec):
+            raise ValueError(f"specs must be qft.Spec objects, got {type(sp).__name__}")
+    used = [sp for sp in specs if sp.prefiltered or sp.kind == "tracking"]
+    if not used:
+        raise ValueError("no specification involves the prefilter: give tracking or prefiltered=True specs")
+    w0 = check_omega(omega)
+    w = np.union1d(np.geomspace(w0.min(), w0.max(), int(positive("n_omega", n_omega))) if w0.size > 1 else w0, w0)
+    tol = float(nonnegative("tol_db", tol_db))
+    lo_req = np.full(w.size, -np.inf)  # |F| dB must be >= lo_req and <= hi_req at each frequency
+    hi_req = np.full(w.size, np.inf)
+    for sp in used:
+        on = sp.applies(w)
+        if not on.any():
+            continue
+        x = w[on]
+        if sp.kind == "tracking":
+            T = db(_closed_loops(plants, G, x))
+            lo_db, hi_db = sp.limits(x)
+            lo_req[on] = np.maximum(lo_req[on], lo_db - T.min(axis=1))
+            hi_req[on] = np.minimum(hi_req[on], hi_db - T.max(axis=1))
+        else:
+            X = _spec_closed_loops(plants, G, sp, x)
+            n_p = X.shape[1]
+            hi_req[on] = np.minimum(hi_req[on], np.nanmin(sp.plant_limits_db(x, n_p) - X, axis=1))
+    tracking = bool(np.any(np.isfinite(lo_req)))
+    lw = np.log10(w)
+    box = (lw.min() - 2.0, lw.max() + 2.0)
+    if structure == "first-order":
+        grid_pts = np.linspace(*box, 801)[:, None]
+
+        def fmag(p):
+            a = 10.0 ** p[..., :1]
+            return db(a / np.sqrt(a * a + w * w))
+    elif structure == "second-order":
+        g1, g2 = np.meshgrid(np.linspace(*box, 161), np.linspace(0.2, 3.0, 57), indexing="ij")
+        grid_pts = np.column_stack([g1.ravel(), g2.ravel()])
+
+        def fmag(p):
+            wn, z = 10.0 ** p[..., :1], p[..., 1:2]
+            return db(wn * wn / np.sqrt((wn * wn - w * w) ** 2 + (2 * z * wn * w) ** 2))
+    else:
+        raise ValueError(f"structure must be 'first-order' or 'second-order', got {structure!r}")
+
+    def margins(p):
+        f = fmag(np.asarray(p, float))
+        return np.minimum(f - lo_req, hi_req - f)
+
+    score = margins(grid_pts).min(axis=-1)
+    if tracking or not np.any(score >= 0):  # the best worst margin
+        p = grid_pts[int(np.argmax(score))]
+        res = optimize.minimize(lambda q: -float(margins(q[None])[0].min()), p, method="Nelder-Mead",
+                                bounds=[box] if structure == "first-order" else [box, (0.2, 3.0)],
+                                options={"xatol": 1e-10, "fatol": 1e-12, "maxiter": 4000})
+        p = res.x if -res.fun >= score.max() else p
+    else:  # the widest bandwidth that meets every limit, refined by bisection on the corner between grid points
+        ok = np.flatnonzero(score >= 0)
+        p = grid_pts[ok[np.argmax(grid_pts[ok, 0])]].copy()
+        step = grid_pts[1, 0] - grid_pts[0, 0] if structure == "first-order" else (box[1] - box[0]) / 160
+        lo, hi = p[0], min(p[0] + step, box[1])
+        for _ in range(50):
+            mid = 0.5 * (lo + hi)
+            q = p.copy()
+            q[0] = mid
+            lo, hi = (mid, hi) if margins(q[None])[0].min() >= 0 else (lo, mid)
+        p[0] = lo
+    m = margins(p[None])[0]
+    if structure == "first-order":
+        a = 10.0 ** p[0]
+        F, params = control.tf([a], [1.0, a]), {"a": float(a)}
+    else:
+        wn, z = 10.0 ** p[0], float(p[1])
+        F, params = control.tf([wn * wn], [1.0, 2 * z * wn, wn * wn]), {"omega_n": float(wn), "zeta": z}
+    return PrefilterDesign(F=F, structure=structure, params=params, omega=w, margins=m, success=bool(m.min() >= -tol))

@@ -302,6 +302,12 @@ class Spec:
         [rad/s]; the specification is ``|(A + B G)/(C + D G)| <= δ`` for the controller ``G`` (the toolbox's
         ``genbnds``/``chkgen``, ptype 10). Bounds (:func:`~mechrepro.qft.bounds.spec_bound`), verification
         and the design search all check it.
+    prefiltered : bool
+        The closed loop is seen through the prefilter ``F`` (the toolbox's ``pfshape``/``chksiso`` with ``F``):
+        ``|F X| <= δ`` for the kind's closed loop ``X``. :func:`~mechrepro.qft.verification.verify` applies
+        its ``F`` to it and :func:`~mechrepro.qft.design.shape_prefilter` designs ``F`` for it; the bounds on
+        the loop are those with ``F = 1`` (the loop is designed first, as the manual's two-step design; for a
+        known ``F`` divide the weight by ``|F|``). Tracking always involves ``F`` and does not take it.
     label : str, optional
         The specification's name in verification reports (default from the kind, see :attr:`name`): needed
         to tell apart several specifications of one kind, e.g. the general-form specs of a cascade.
@@ -332,8 +338,13 @@ class Spec:
     plant_weights: np.ndarray | None = None
     coefficients: object = None
     label: str | None = None
+    prefiltered: bool = False
 
     def __post_init__(self):
+        if not isinstance(self.prefiltered, bool | np.bool_):
+            raise ValueError(f"prefiltered must be True or False, got {self.prefiltered!r}")
+        if self.prefiltered and self.kind == "tracking":
+            raise ValueError("a tracking spec always involves the prefilter: prefiltered is for the other kinds")
         if self.label is not None and not (isinstance(self.label, str) and self.label.strip()):
             raise ValueError(f"label must be a non-empty string, got {self.label!r}")
         if (self.kind == "general") != (self.coefficients is not None):

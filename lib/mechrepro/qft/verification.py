@@ -491,7 +491,7 @@ def verify(plants, G, F=None, *, specs: Sequence[Spec] | None = None, stability=
     G : control LTI
         The controller.
     F : control LTI, optional
-        The prefilter (default 1).
+        The prefilter (default 1): in tracking and in every spec with ``prefiltered=True``.
     specs : sequence of Spec, optional
         The specifications to check; the keywords below add to them.
     stability : float, array_like, callable or control LTI, optional
@@ -610,6 +610,9 @@ def verify(plants, G, F=None, *, specs: Sequence[Spec] | None = None, stability=
             else:  # disk uncertainty: the exact worst case over each plant's disk
                 cl = disk_worst(sp.kind, N, D, Gn[:, None], Gd[:, None], radius_values(sp.radius, x, ps.n))
             lo_db, hi_db = sp.limits(x)
+            if sp.prefiltered:  # |F X|: the closed loop seen through the prefilter
+                Fn, Fd = _system_parts(Fc, x)
+                cl = cl * (Fn / Fd)[:, None]
             with np.errstate(all="ignore"):
                 if spread:
                     m = db(cl)
