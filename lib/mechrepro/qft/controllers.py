@@ -30,7 +30,7 @@ Toolbox, User's Guide*, Terasoft, ch. 6 "Design Elements".
 
 from __future__ import annotations
 
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 
 import control
 import numpy as np
@@ -56,6 +56,9 @@ class Structure:
         Notch filters (see the module docstring).
     lead_lags : int
         Lead-lag networks ``(1 + s/z)/(1 + s/p)``.
+    fixed : control.TransferFunction, optional
+        Elements held fixed: a factor of every controller of the structure that the search does not change
+        (a notch placed by hand, a roll-off); ``G = fixed × (searched elements)``.
 
     Raises
     ------
@@ -82,8 +85,18 @@ class Structure:
     complex_poles: int = 0
     notches: int = 0
     lead_lags: int = 0
+    fixed: object = field(default=None, compare=False, repr=False)
 
     def __post_init__(self):
+        if self.fixed is not None:
+            if not isinstance(self.fixed, control.LTI):
+                raise ValueError(f"fixed must be a python-control system (the elements held fixed), got "
+                                 f"{type(self.fixed).__name__}")
+            from .frequency import tf_coefficients
+
+            tf_coefficients(self.fixed)  # SISO, continuous time
+            if not isinstance(self.fixed, control.TransferFunction):
+                object.__setattr__(self, "fixed", control.tf(self.fixed))
         for name in ("integrators", "zeros", "poles", "complex_zeros", "complex_poles", "notches", "lead_lags"):
             v = getattr(self, name)
             if not isinstance(v, int | np.integer) or v < 0:
@@ -98,7 +111,10 @@ class Structure:
     @property
     def relative_degree(self) -> int:
         """Denominator degree minus numerator degree (>= 0: proper)."""
-        return self.integrators + self.poles + 2 * self.complex_poles - self.zeros - 2 * self.complex_zeros
+        fixed = 0
+        if self.fixed is not None:
+            fixed = len(np.trim_zeros(self.fixed.den[0][0], "f")) - len(np.trim_zeros(self.fixed.num[0][0], "f"))
+        return self.integrators + self.poles + 2 * self.complex_poles - self.zeros - 2 * self.complex_zeros + fixed
 
     def describe(self) -> str:
         """Elements in words, e.g. ``'1 integrator, 1 zero, 1 complex pole pair'``.
@@ -119,7 +135,18 @@ class Structure:
                  (self.complex_zeros, "complex zero pair"), (self.complex_poles, "complex pole pair"),
                  (self.notches, "notch"), (self.lead_lags, "lead-lag"))
         parts = [f"{n} {w}{'' if n == 1 else ('es' if w == 'notch' else 's')}" for n, w in words if n]
-        return ", ".join(parts) or "a gain"
+        text = ", ".join(parts) or "a gain"
+        if self.fixed is not None:
+            text += f", fixed {self._fixed_text()}"
+        return text
+
+    def _fixed_text(self) -> str:
+        """The fixed factor's poles and zeros in words."""
+        z, p = self.fixed.zeros(), self.fixed.poles()
+        def fmt(r):
+            return "[" + ", ".join(f"{complex(v).real:.4g}{complex(v).imag:+.4g}j" if abs(complex(v).imag) > 0
+                                   else f"{complex(v).real:.4g}" for v in r) + "]"
+        return f"(zeros {fmt(z)}, poles {fmt(p)})"
 
     def search_box(self, gain_range, corner_range, zeta_range=(0.05, 2.0), *, depth_range=(1e-3, 0.9),
                    ratio_range=(1e-2, 1e2)) -> list[tuple[float, float]]:
@@ -264,7 +291,11 @@ class Structure:
             g = g * (q + 2 * zz[:, None] * s / w[:, None]) / (q + 2 * zp[:, None] * s / w[:, None])
         for z, p in zip(*e["lead_lags"], strict=True):
             g = g * (1 + s / z[:, None]) / (1 + s / p[:, None])
-        return g / s ** self.integrators
+        g = g / s ** self.integrators
+        if self.fixed is not None:
+            num, den = self.fixed.num[0][0], self.fixed.den[0][0]
+            g = g * (np.polyval(num, s) / np.polyval(den, s))
+        return g
 
     def polynomials(self, x) -> tuple[np.ndarray, np.ndarray]:
         """Batch numerator and denominator coefficients (descending powers of s) of candidate controllers.
@@ -323,8 +354,82 @@ class Structure:
             den = times(den, first(p))
         if self.integrators:
             den = np.concatenate([den, np.zeros((S, self.integrators))], axis=1)
+        if self.fixed is not None:
+            num = times(num, np.broadcast_to(np.asarray(self.fixed.num[0][0], float), (S, len(self.fixed.num[0][0]))))
+            den = times(den, np.broadcast_to(np.asarray(self.fixed.den[0][0], float), (S, len(self.fixed.den[0][0]))))
         n = max(num.shape[1], den.shape[1])
         return (np.pad(num, ((0, 0), (n - num.shape[1], 0))), np.pad(den, ((0, 0), (n - den.shape[1], 0))))
+
+    def encode(self, G, *, rtol: float = 1e-6) -> np.ndarray:
+        """The search vector of a controller of this structure (the inverse of :meth:`decode`).
+
+        Parameters
+        ----------
+        G : control LTI
+            A controller with the structure's elements (the fixed factor included when the structure has one:
+            it is divided out): ``integrators`` poles at 0, real zeros and poles and complex pairs in the left
+            half-plane, a positive gain ``k``.
+        rtol : float
+            Relative tolerance of a pole at 0 and of a real root.
+
+        Returns
+        -------
+        numpy.ndarray
+            (n_vars,) log10 values in the order of :meth:`search_box`.
+
+        Raises
+        ------
+        ValueError
+            For a structure with notches or lead-lags (their split of zeros and poles is not unique), or a
+            controller whose poles and zeros do not match the structure's counts, lie in the right
+            half-plane, or whose gain is not positive.
+
+        Examples
+        --------
+        >>> st = Structure(zeros=1, complex_poles=1)
+        >>> x = st.encode(control.tf([379 / 42, 379], [1 / 247 ** 2, 1 / 247, 1]))
+        >>> np.round(10 ** x, 6).tolist()   # k, z [rad/s], omega [rad/s], zeta
+        [379.0, 42.0, 247.0, 0.5]
+        """
+        if self.notches or self.lead_lags:
+            raise ValueError("encode supports integrators, real and complex zeros and poles (no notches, lead-lags)")
+        from .frequency import tf_coefficients
+
+        num, den = tf_coefficients(G)
+        num, den = np.trim_zeros(num, "f"), np.trim_zeros(den, "f")
+        if self.fixed is not None:  # divide the fixed factor out: its zeros from the numerator, poles from den
+            num = np.polymul(num, self.fixed.den[0][0])
+            den = np.polymul(den, self.fixed.num[0][0])
+            g = control.minreal(control.tf(num, den), tol=rtol, verbose=False)
+            num, den = (np.trim_zeros(np.asarray(c[0][0], float), "f") for c in (g.num, g.den))
+        zs, ps = np.roots(num), np.roots(den)
+        scale = max(1.0, float(np.max(np.abs(np.r_[zs, ps])))) if zs.size + ps.size else 1.0
+        at0 = np.abs(ps) <= rtol * scale
+        if int(at0.sum()) != self.integrators or np.any(np.abs(zs) <= rtol * scale):
+            raise ValueError(f"the controller has {int(at0.sum())} poles at 0 (or a zero at 0); the structure "
+                             f"{self.integrators} integrators")
+        ps = ps[~at0]
+
+        def split(r, n_real, n_complex, what):
+            if np.any(r.real >= 0):
+                raise ValueError(f"the controller has {what} in the closed right half-plane: not encodable")
+            real = np.abs(r.imag) <= rtol * np.abs(r)
+            upper = r[~real & (r.imag > 0)]
+            if int(real.sum()) != n_real or upper.size != n_complex:
+                raise ValueError(f"the controller has {int(real.sum())} real and {upper.size} complex pairs of "
+                                 f"{what}; the structure {n_real} and {n_complex}")
+            corners = np.sort(-r[real].real)
+            wn = np.abs(upper)
+            return corners, wn, -upper.real / wn
+
+        z_r, z_w, z_z = split(zs, self.zeros, self.complex_zeros, "zeros")
+        p_r, p_w, p_z = split(ps, self.poles, self.complex_poles, "poles")
+        k = num[0] / den[0] * np.prod(-zs).real / np.prod(-ps).real
+        if not k > 0:
+            raise ValueError(f"the controller's gain k must be positive, got {k:g}")
+        cz = np.column_stack([z_w, z_z]).ravel() if z_w.size else np.array([])
+        cp = np.column_stack([p_w, p_z]).ravel() if p_w.size else np.array([])
+        return np.log10(np.concatenate([[k], z_r, p_r, cz, cp]))
 
     def transfer_function(self, x) -> control.TransferFunction:
         """The controller of one search vector.

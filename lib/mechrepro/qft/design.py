@@ -476,7 +476,7 @@ def design_controller(tpl: Templates, bounds: Bounds, structure="pi-pole", *, pl
                       gain_range=(1e-4, 1e6), corner_range=None, zeta_range=(0.05, 2.0), seed: int = 0,
                       maxiter: int = 400, popsize: int = 20, restarts: int = 2, n_omega: int | None = 36,
                       phase_step: float | None = 0.5, refine: int = 4, tol_db: float = 0.01,
-                      hf_decades: float = 1.5, pade_order: int = 8) -> ControllerDesign:
+                      hf_decades: float = 1.5, pade_order: int = 8, initial=None) -> ControllerDesign:
     """Automatic loop shaping: the least high-frequency-gain controller of a structure meeting all bounds.
 
     The result is verified on every plant at every frequency (see the module docstring for the steps).
@@ -534,6 +534,11 @@ def design_controller(tpl: Templates, bounds: Bounds, structure="pi-pole", *, pl
         for two more decades (where the template no longer changes shape).
     pade_order : int
         Padé order of a plant delay in the stability tests.
+    initial : control LTI, optional
+        An initial controller of the structure (the toolbox's ``lpshape(wl, bdb, L0, G0)``), its fixed
+        elements included (:class:`~mechrepro.qft.controllers.Structure` ``fixed``): the search starts from a
+        cloud around it (0.1 decade) that keeps it, and only if nothing feasible is found there searches the
+        whole box (which still holds it). A controller outside the search box is clipped into it.
 
     Returns
     -------
@@ -546,7 +551,7 @@ def design_controller(tpl: Templates, bounds: Bounds, structure="pi-pole", *, pl
     ValueError
         For inconsistent inputs: ``tpl`` or ``bounds`` of the wrong type, an unknown structure, no rational
         plants, a wrong plant count, or a range, ``phase_step``, ``omega_hf``, ``margin_db`` or ``tol_db`` out of
-        range.
+        range; an ``initial`` controller that does not have the structure's elements.
 
     References
     ----------
@@ -567,6 +572,11 @@ def design_controller(tpl: Templates, bounds: Bounds, structure="pi-pole", *, pl
     if not isinstance(bounds, Bounds):
         raise ValueError(f"bounds must be a Bounds, got {type(bounds).__name__}")
     st = as_structure(structure)
+    if initial is not None:
+        if not isinstance(initial, control.LTI):
+            raise ValueError(f"initial must be a python-control system (a controller of the structure), got "
+                             f"{type(initial).__name__}")
+        st.encode(initial)  # a controller without the structure's elements is refused before any work
     tfs = tpl.rational_plants(pade_order) if plants_tf is None else list(plants_tf)
     if not tfs:
         raise ValueError("design_controller needs the plants as transfer functions to check closed-loop stability: "
@@ -605,7 +615,8 @@ def design_controller(tpl: Templates, bounds: Bounds, structure="pi-pole", *, pl
     box = st.search_box(gain_range, corner, zeta_range)
     margin = float(nonnegative("margin_db", margin_db))
     tol = float(nonnegative("tol_db", tol_db))
-    added, x, f, check = [], None, np.inf, None
+    x0 = None if initial is None else np.clip(st.encode(initial), [a for a, _ in box], [b for _, b in box])
+    added, x, f, check = [], x0, np.inf, None
     rounds = 1 + int(refine) if verifiable and can_eval else 1
     for attempt in range(rounds):
         search = _Search(tpl, parts, st, box, tfs, robust_stability, margin, w_hf)
