@@ -270,17 +270,33 @@ class Bounds:
             raise ValueError(f"index must lie in 0..{self.omega.size - 1}")
         shape = ph.shape
         ph2 = ph.reshape(-1, shape[-1]) if ph.ndim else ph.reshape(1, 1)
+        step = (self.phase[-1] - self.phase[0]) / (self.phase.size - 1)
+        if not np.allclose(np.diff(self.phase), step, rtol=0, atol=1e-9):
+            # a non-uniform grid: each phase mapped to the uniform grid of as many points, by the grid index it
+            # falls at (piecewise linear), so the kernel's neighbours and weights are those of the real grid
+            wrapped = self.phase[0] + (ph2 - self.phase[0]) % 360.0
+            ph2 = self.phase[0] + step * np.interp(wrapped, self.phase, np.arange(self.phase.size))
         pts = np.ascontiguousarray(np.stack([ph2, mag.reshape(ph2.shape)]))
         out = kernels.bound_violation_points(np.ascontiguousarray(self.forbidden),
-                                             np.array([self.phase[0], self.phase[1] - self.phase[0]], float), pts,
-                                             iw, bool(conservative))
+                                             np.array([self.phase[0], step], float), pts, iw, bool(conservative))
         return out.reshape(shape)
 
 
 # ----------------------------------------------------------------------------- helpers
 
 
-def _phase_grid(phase_step: float) -> np.ndarray:
+def _phase_grid(phase_step) -> np.ndarray:
+    """The bounds' phase grid [deg]: a uniform step dividing 360, or the phases themselves (the toolbox's ``phs``:
+    any increasing or decreasing grid over one turn, e.g. finer near -180), shifted into [-360, 0]."""
+    if np.ndim(phase_step) == 1:
+        ph = np.sort(np.asarray(phase_step, float))
+        if ph.size < 5 or not np.all(np.isfinite(ph)) or np.any(np.diff(ph) <= 0):
+            raise ValueError("a phase grid must hold at least 5 distinct finite phases [deg]")
+        if not np.isclose(ph[-1] - ph[0], 360.0, rtol=0, atol=1e-9):
+            raise ValueError(f"a phase grid must span exactly one turn (360 deg, e.g. 0:-5:-360), got "
+                             f"{ph[0]:g} to {ph[-1]:g} deg")
+        shift = 360.0 * np.round(ph[-1] / 360.0)
+        return ph - shift
     step = float(positive("phase_step", phase_step))
     n = int(round(360.0 / step))
     if n < 4 or not np.isclose(n * step, 360.0, rtol=1e-9):
@@ -411,8 +427,9 @@ def lft_bound(tpl: Templates, coefficients: Callable, delta, *, omega=None, phas
         ``spec`` is given (its limits are used).
     omega : array_like, optional
         Bound frequencies [rad/s], default the template's (others are evaluated if the template can).
-    phase_step : float
-        Phase grid step [deg] (must divide 360 deg into at least 4 steps).
+    phase_step : float or array_like
+        Phase grid step [deg] (must divide 360 deg into at least 4 steps), or the grid's phases themselves
+        [deg] (the toolbox's ``phs``: one turn, e.g. ``0:-5:-360`` or a grid finer near -180 deg).
     name : str
         Description.
     spec : Spec, optional
@@ -522,8 +539,9 @@ def stability_bound(tpl: Templates, delta=1.2, *, omega=None, phase_step: float 
         :func:`~mechrepro.qft.specs.stability_spec_from_margins`).
     omega : array_like, optional
         Bound frequencies [rad/s] (default the template's; others are evaluated if the template can).
-    phase_step : float
-        Phase grid step [deg] (must divide 360 deg into at least 4 steps).
+    phase_step : float or array_like
+        Phase grid step [deg] (must divide 360 deg into at least 4 steps), or the grid's phases themselves
+        [deg] (the toolbox's ``phs``: one turn, e.g. ``0:-5:-360`` or a grid finer near -180 deg).
     band : tuple of float, optional
         ``(lo, hi)`` [rad/s] where the specification applies (default: all frequencies). It is recorded in
         :attr:`Bounds.spec` (where :func:`~mechrepro.qft.verification.verify` checks it); the bounds are
@@ -577,8 +595,9 @@ def sensitivity_bound(tpl: Templates, delta, *, omega=None, phase_step: float = 
         δ2 [-] (linear): for δ2 < 1 the bound is open (``lo = -inf``), the loop must lie above it.
     omega : array_like, optional
         Bound frequencies [rad/s] (default the template's; others are evaluated if the template can).
-    phase_step : float
-        Phase grid step [deg] (must divide 360 deg into at least 4 steps).
+    phase_step : float or array_like
+        Phase grid step [deg] (must divide 360 deg into at least 4 steps), or the grid's phases themselves
+        [deg] (the toolbox's ``phs``: one turn, e.g. ``0:-5:-360`` or a grid finer near -180 deg).
     band : tuple of float, optional
         ``(lo, hi)`` [rad/s] where the specification applies (default: the range of ``omega``). It is recorded in
         :attr:`Bounds.spec` (where :func:`~mechrepro.qft.verification.verify` checks it); the bounds are
@@ -632,8 +651,9 @@ def input_disturbance_bound(tpl: Templates, delta, *, omega=None, phase_step: fl
         δ3 [plant output unit per input unit] (linear).
     omega : array_like, optional
         Bound frequencies [rad/s] (default the template's; others are evaluated if the template can).
-    phase_step : float
-        Phase grid step [deg] (must divide 360 deg into at least 4 steps).
+    phase_step : float or array_like
+        Phase grid step [deg] (must divide 360 deg into at least 4 steps), or the grid's phases themselves
+        [deg] (the toolbox's ``phs``: one turn, e.g. ``0:-5:-360`` or a grid finer near -180 deg).
     band : tuple of float, optional
         ``(lo, hi)`` [rad/s] where the specification applies (default: the range of ``omega``). It is recorded in
         :attr:`Bounds.spec` (where :func:`~mechrepro.qft.verification.verify` checks it); the bounds are
@@ -683,8 +703,9 @@ def control_effort_bound(tpl: Templates, delta, *, omega=None, phase_step: float
         δ4 [control unit per output unit] (linear).
     omega : array_like, optional
         Bound frequencies [rad/s] (default the template's; others are evaluated if the template can).
-    phase_step : float
-        Phase grid step [deg] (must divide 360 deg into at least 4 steps).
+    phase_step : float or array_like
+        Phase grid step [deg] (must divide 360 deg into at least 4 steps), or the grid's phases themselves
+        [deg] (the toolbox's ``phs``: one turn, e.g. ``0:-5:-360`` or a grid finer near -180 deg).
     band : tuple of float, optional
         ``(lo, hi)`` [rad/s] where the specification applies (default: the range of ``omega``). It is recorded in
         :attr:`Bounds.spec` (where :func:`~mechrepro.qft.verification.verify` checks it); the bounds are
@@ -734,8 +755,9 @@ def noise_bound(tpl: Templates, delta, *, omega=None, phase_step: float = 1.0, b
         δ6 [-] (linear).
     omega : array_like, optional
         Bound frequencies [rad/s] (default the template's; others are evaluated if the template can).
-    phase_step : float
-        Phase grid step [deg] (must divide 360 deg into at least 4 steps).
+    phase_step : float or array_like
+        Phase grid step [deg] (must divide 360 deg into at least 4 steps), or the grid's phases themselves
+        [deg] (the toolbox's ``phs``: one turn, e.g. ``0:-5:-360`` or a grid finer near -180 deg).
     band : tuple of float, optional
         ``(lo, hi)`` [rad/s] where the specification applies (default: the range of ``omega``). It is recorded in
         :attr:`Bounds.spec` (where :func:`~mechrepro.qft.verification.verify` checks it); the bounds are
@@ -802,8 +824,9 @@ def tracking_bound(tpl: Templates, upper, lower, *, omega=None, phase_step: floa
         later places the band of ``|T_i|`` between them.
     omega : array_like, optional
         Bound frequencies [rad/s] (default the template's; others are evaluated if the template can).
-    phase_step : float
-        Phase grid step [deg] (must divide 360 deg into at least 4 steps).
+    phase_step : float or array_like
+        Phase grid step [deg] (must divide 360 deg into at least 4 steps), or the grid's phases themselves
+        [deg] (the toolbox's ``phs``: one turn, e.g. ``0:-5:-360`` or a grid finer near -180 deg).
     band : tuple of float, optional
         ``(lo, hi)`` [rad/s] where the specification applies (default: the range of ``omega``); recorded in
         :attr:`Bounds.spec`, the bounds being computed only at the frequencies of ``omega`` inside it (as
@@ -910,8 +933,9 @@ def bound(tpl: Templates, spec: Callable, *, omega=None, phase_step: float = 1.0
         (a dB-like, continuous measure is best: it is root-found).
     omega : array_like, optional
         Bound frequencies [rad/s] (default the template's).
-    phase_step : float
-        Phase grid step [deg] (must divide 360 deg into at least 4 steps).
+    phase_step : float or array_like
+        Phase grid step [deg] (must divide 360 deg into at least 4 steps), or the grid's phases themselves
+        [deg] (the toolbox's ``phs``: one turn, e.g. ``0:-5:-360`` or a grid finer near -180 deg).
     mag_range : tuple of float
         ``(lo_db, hi_db)`` magnitude grid of ``|L0|`` [dB]; nothing is found outside it.
     mag_step : float
@@ -1009,8 +1033,8 @@ def spec_bound(tpl: Templates, spec: Spec, *, omega=None, phase_step: float = 1.
         The specification (its ``omega`` array weights are interpolated to the bound frequencies).
     omega : array_like, optional
         Candidate frequencies [rad/s] (default the template's); those outside the spec's band are dropped.
-    phase_step : float
-        Phase grid step [deg].
+    phase_step : float or array_like
+        Phase grid step [deg], or the grid's phases (one turn, any spacing).
     **kw : dict
         ``mag_range``, ``mag_step``, ``tol_db`` for tracking (see :func:`tracking_bound`) and for a spec with
         disk uncertainty (its ``radius``: the exact worst case over each disk, edges root-found on a grid of
@@ -1125,7 +1149,7 @@ def intersect(*bounds: Bounds) -> Bounds:
     phase = bounds[0].phase
     for b in bounds[1:]:
         if b.phase.shape != phase.shape or not np.allclose(b.phase, phase):
-            raise ValueError("bounds to intersect must have the same phase grid (phase_step)")
+            raise ValueError("bounds to intersect must have the same phase grid (phase_step or the same phases)")
     parts = tuple(p for b in bounds for p in (b.parts or (b,)))
     ws = np.unique(np.concatenate([b.omega for b in bounds]))
     per_w = []
@@ -1149,8 +1173,8 @@ def compute_bounds(tpl: Templates, specs: Sequence[Spec], *, phase_step: float =
         The plant set (its frequencies are the candidate bound frequencies).
     specs : sequence of Spec
         The specifications; each gets bounds at the template frequencies inside its band.
-    phase_step : float
-        Phase grid step [deg].
+    phase_step : float or array_like
+        Phase grid step [deg], or the grid's phases (one turn, any spacing).
     **kw : dict
         Passed to :func:`spec_bound` (tracking grid options: ``mag_range``, ``mag_step``, ``tol_db``).
 

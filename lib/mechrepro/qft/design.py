@@ -51,7 +51,7 @@ from scipy import optimize
 
 from ..validation import nonnegative, positive
 from . import kernels
-from .bounds import Bounds, intersect, spec_bound
+from .bounds import Bounds, _phase_grid, intersect, spec_bound
 from .controllers import Structure, as_structure
 from .frequency import check_omega, db, freqresp, magnitude_spec, nichols_coordinates, tf_coefficients
 from .plants import Templates
@@ -298,6 +298,12 @@ _KIND_CODE = {"stability": 0, "noise": 0, "sensitivity": 1, "input_disturbance":
               "tracking": 4}
 
 
+def _same_grid(step, phase: np.ndarray) -> bool:
+    """True if a phase step [deg] or a grid of phases gives the grid ``phase``."""
+    grid = _phase_grid(step)
+    return grid.shape == phase.shape and bool(np.allclose(grid, phase, rtol=0, atol=1e-9))
+
+
 def _spec_excess(tpl, parts, G) -> tuple[np.ndarray, np.ndarray]:
     """Worst excess (dB) over all plants of the parts' specifications at their bound frequencies, for one G
     (parts without a spec: their bound violation)."""
@@ -518,10 +524,11 @@ def design_controller(tpl: Templates, bounds: Bounds, structure="pi-pole", *, pl
         Number of log-spaced design frequencies over the band of ``bounds`` at which
         each specification's bounds are computed (within its own band); None or 0:
         only the frequencies of ``bounds`` (and refinements).
-    phase_step : float or None
+    phase_step : float, array_like or None
         Phase grid step [deg] of the bounds used by the search, recomputed from the specs
         (a fine grid keeps the interpolation between grid phases at the steep sides of
-        the bounds from over-estimating violations); None: the grid of ``bounds``.
+        the bounds from over-estimating violations), or the grid's phases (one turn, any spacing);
+        None: the grid of ``bounds``.
     refine : int
         Maximum number of refinements (a bound added at the worst frequency of a
         failed verification, then a new search from the last design).
@@ -587,8 +594,12 @@ def design_controller(tpl: Templates, bounds: Bounds, structure="pi-pole", *, pl
     verifiable = all(p.spec is not None for p in parts)
     w_all = bounds.omega
     w_max, w_min = float(w_all.max()), float(w_all.min())
-    step = float(bounds.phase[1] - bounds.phase[0]) if phase_step is None else float(positive("phase_step",
-                                                                                            phase_step))
+    if phase_step is None:  # the grid of the given bounds, uniform or not
+        step = bounds.phase
+    elif np.ndim(phase_step) == 1:
+        step = _phase_grid(phase_step)
+    else:
+        step = float(positive("phase_step", phase_step))
     can_eval = tpl.plant is not None or tpl.systems is not None
     if verifiable:
         dense = w_all
@@ -606,7 +617,7 @@ def design_controller(tpl: Templates, bounds: Bounds, structure="pi-pole", *, pl
                     ws = np.union1d(ws, design_frequencies(w_max, hi, max(2, int(8 * hf_decades) + 1)))
             ws = np.union1d(ws, critical)
             ws = np.union1d(p.omega, ws[(ws >= lo * (1 - 1e-12)) & (ws <= hi * (1 + 1e-12))])
-            if not np.isclose(step, p.phase[1] - p.phase[0]) or ws.size > p.omega.size:
+            if not _same_grid(step, p.phase) or ws.size > p.omega.size:
                 p = spec_bound(tpl, p.spec, omega=ws, phase_step=step)
             new_parts.append(p)
         parts = new_parts
