@@ -54,7 +54,8 @@ from . import kernels
 from .bounds import Bounds, _phase_grid, intersect, spec_bound
 from .controllers import Structure, as_structure
 from .frequency import check_omega, db, freqresp, magnitude_spec, nichols_coordinates, tf_coefficients
-from .plants import Templates
+from .nyquist import nyquist_stable
+from .plants import Templates, measured_frequencies
 from .specs import Spec, closed_loop, disk_worst, radius_values
 from .verification import Verification, critical_frequencies, verify
 
@@ -357,11 +358,11 @@ class _Search:
     highest bound (where the template no longer changes shape).
     """
 
-    def __init__(self, tpl, parts, structure, box, stab_tfs, robust, margin_db, w_hf):
+    def __init__(self, tpl, parts, structure, box, stab_tfs, robust, margin_db, w_hf, measured=None):
         self.tpl, self.parts, self.structure, self.box = tpl, parts, structure, box
         self.lo, self.hi = np.array([a for a, _ in box]), np.array([b for _, b in box])
         self.margin_db, self.robust = margin_db, robust
-        can_eval = tpl.plant is not None or tpl.systems is not None
+        can_eval = (tpl.plant is not None or tpl.systems is not None) and measured is None
         pts, groups = [], []
         for j, b in enumerate(parts):
             f, bi = list(b.omega), list(range(b.omega.size))
@@ -372,8 +373,15 @@ class _Search:
             groups.append((j, len(pts) + np.arange(len(f)), np.asarray(bi, int)))
             pts += f
         self.freqs = np.asarray(pts, float)
+        if measured is not None:  # loop points only where the plants are known: the nearest measured frequency
+            k = np.clip(np.searchsorted(measured, self.freqs), 1, measured.size - 1)
+            near = np.where(np.abs(measured[k - 1] - self.freqs) <= np.abs(measured[k] - self.freqs), k - 1, k)
+            self.freqs = measured[near]
         self.groups = groups
         if can_eval:
+            uniq, inv = np.unique(self.freqs, return_inverse=True)
+            self.P0 = tpl.response(uniq)[:, tpl.nominal_index][inv]
+        elif measured is not None:  # known at the measured frequencies (the points were moved onto them)
             uniq, inv = np.unique(self.freqs, return_inverse=True)
             self.P0 = tpl.response(uniq)[:, tpl.nominal_index][inv]
         else:  # templates only at their frequencies: above the highest, an integrator-free extrapolation is
@@ -382,11 +390,25 @@ class _Search:
             self.P0 = np.array([tpl.P[tpl.index(min(f, top)), tpl.nominal_index] for f in self.freqs])
         self.s = 1j * self.freqs
         self.s_hf = np.array([1j * w_hf])
-        N, D = _padded(stab_tfs)
         idx = slice(None) if robust else slice(tpl.nominal_index, tpl.nominal_index + 1)
-        self.N, self.D = N[idx], D[idx]
         k0 = tpl.nominal_index if robust else 0
+        self.measured = measured
+        if measured is not None:  # measured plants: the Nyquist criterion on their band (nyquist_stable)
+            self.P_meas = tpl.response(measured)[:, idx].T  # (n_p, n_w)
+            self.k0 = k0
+            return
+        N, D = _padded(stab_tfs)
+        self.N, self.D = N[idx], D[idx]
         self.N0, self.D0 = self.N[k0:k0 + 1], self.D[k0:k0 + 1]  # the nominal plant: the cheap first test
+
+    def _stable(self, X, num, den, nominal: bool) -> np.ndarray:
+        """(S, n_plants) closed-loop stability of candidates: Routh tests, or Nyquist on measured plants."""
+        if self.measured is None:
+            return kernels.closed_loop_hurwitz(self.N0 if nominal else self.N, self.D0 if nominal else self.D,
+                                               num, den)
+        P = self.P_meas[self.k0:self.k0 + 1] if nominal else self.P_meas
+        G = self.structure.response(X, 1j * self.measured)  # (S, n_w)
+        return nyquist_stable(G[:, None, :] * P[None, :, :], self.measured)
 
     def _bounds(self, X):
         """(violations (S, n_pts) [dB], cost (S,) [dB]) of candidates X (n_vars, S) against the bounds."""
@@ -405,7 +427,7 @@ class _Search:
     def evaluate(self, X):
         """(violations (S, n_pts) in dB, cost (S,), stable (S, n_plants)) for candidates X (n_vars, S)."""
         viol, cost = self._bounds(X)
-        return viol, cost, kernels.closed_loop_hurwitz(self.N, self.D, *self._polynomials(X))
+        return viol, cost, self._stable(X, *self._polynomials(X), False)
 
     def penalised(self, X):
         """The search's cost of candidates X ((n_vars,) or (n_vars, S)): feasible ones their cost [dB].
@@ -423,11 +445,12 @@ class _Search:
         out = np.empty(excess.shape)
         bad = excess > 0
         if np.any(bad):
-            nominal = kernels.closed_loop_hurwitz(self.N0, self.D0, num[bad], den[bad])[:, 0]
+            nominal = self._stable(X[:, bad], num[bad], den[bad], True)[:, 0]
             out[bad] = 1e4 + 100.0 * excess[bad] + 1e3 * ~nominal
         if not np.all(bad):
-            unstable = np.sum(~kernels.closed_loop_hurwitz(self.N, self.D, num[~bad], den[~bad]), axis=1)
-            out[~bad] = np.where(unstable > 0, 1e4 + 1e3 * (1.0 + unstable / self.N.shape[0]), cost[~bad])
+            stab = self._stable(X[:, ~bad], num[~bad], den[~bad], False)
+            unstable = np.sum(~stab, axis=1)
+            out[~bad] = np.where(unstable > 0, 1e4 + 1e3 * (1.0 + unstable / stab.shape[1]), cost[~bad])
         return np.where(np.isfinite(out), out, 1e12)
 
     def _initial(self, x0, n, seed, spread):
@@ -482,7 +505,8 @@ def design_controller(tpl: Templates, bounds: Bounds, structure="pi-pole", *, pl
                       gain_range=(1e-4, 1e6), corner_range=None, zeta_range=(0.05, 2.0), seed: int = 0,
                       maxiter: int = 400, popsize: int = 20, restarts: int = 2, n_omega: int | None = 36,
                       phase_step: float | None = 0.5, refine: int = 4, tol_db: float = 0.01,
-                      hf_decades: float = 1.5, pade_order: int = 8, initial=None) -> ControllerDesign:
+                      hf_decades: float = 1.5, pade_order: int = 8, initial=None,
+                      stable_plants: bool = False) -> ControllerDesign:
     """Automatic loop shaping: the least high-frequency-gain controller of a structure meeting all bounds.
 
     The result is verified on every plant at every frequency (see the module docstring for the steps).
@@ -541,6 +565,12 @@ def design_controller(tpl: Templates, bounds: Bounds, structure="pi-pole", *, pl
         for two more decades (where the template no longer changes shape).
     pade_order : int
         Padé order of a plant delay in the stability tests.
+    stable_plants : bool
+        For measured (FRD) plants without ``plants_tf``: declare them open-loop stable, so that closed-loop
+        stability is decided by the Nyquist criterion on the measured band
+        (:func:`~mechrepro.qft.nyquist.nyquist_stable`, with ``1 + L`` assumed in the right half-plane
+        outside it, and checked at its ends). The bounds are used at the frequencies given (no densifying:
+        the plants are known only where measured), refinements add bounds at measured frequencies.
     initial : control LTI, optional
         An initial controller of the structure (the toolbox's ``lpshape(wl, bdb, L0, G0)``), its fixed
         elements included (:class:`~mechrepro.qft.controllers.Structure` ``fixed``): the search starts from a
@@ -585,10 +615,16 @@ def design_controller(tpl: Templates, bounds: Bounds, structure="pi-pole", *, pl
                              f"{type(initial).__name__}")
         st.encode(initial)  # a controller without the structure's elements is refused before any work
     tfs = tpl.rational_plants(pade_order) if plants_tf is None else list(plants_tf)
-    if not tfs:
+    measured = measured_frequencies(tpl.systems or ()) if plants_tf is None else np.array([])
+    measured = measured if measured.size else None
+    if measured is not None and not stable_plants:
+        raise ValueError("design_controller needs the plants as transfer functions to check closed-loop stability: "
+                         "measured (FRD) plants have none; pass plants_tf= (a rational model) or, for plants known "
+                         "to be open-loop stable, stable_plants=True (the Nyquist criterion on the measured band)")
+    if not tfs and measured is None:
         raise ValueError("design_controller needs the plants as transfer functions to check closed-loop stability: "
                          "pass plants_tf= or build the template from a plant callable that works with s = tf('s')")
-    if len(tfs) != tpl.n_plants:
+    if measured is None and len(tfs) != tpl.n_plants:
         raise ValueError(f"plants_tf has {len(tfs)} plants, the template {tpl.n_plants}")
     parts = list(bounds.parts or (bounds,))
     verifiable = all(p.spec is not None for p in parts)
@@ -600,7 +636,7 @@ def design_controller(tpl: Templates, bounds: Bounds, structure="pi-pole", *, pl
         step = _phase_grid(phase_step)
     else:
         step = float(positive("phase_step", phase_step))
-    can_eval = tpl.plant is not None or tpl.systems is not None
+    can_eval = (tpl.plant is not None or tpl.systems is not None) and measured is None
     if verifiable:
         dense = w_all
         if can_eval and n_omega:
@@ -628,9 +664,9 @@ def design_controller(tpl: Templates, bounds: Bounds, structure="pi-pole", *, pl
     tol = float(nonnegative("tol_db", tol_db))
     x0 = None if initial is None else np.clip(st.encode(initial), [a for a, _ in box], [b for _, b in box])
     added, x, f, check = [], x0, np.inf, None
-    rounds = 1 + int(refine) if verifiable and can_eval else 1
+    rounds = 1 + int(refine) if verifiable and (can_eval or measured is not None) else 1
     for attempt in range(rounds):
-        search = _Search(tpl, parts, st, box, tfs, robust_stability, margin, w_hf)
+        search = _Search(tpl, parts, st, box, tfs, robust_stability, margin, w_hf, measured)
         x, f = search.run(seed, maxiter, popsize, restarts, x0=x)
         if not verifiable:
             break
@@ -659,7 +695,9 @@ def design_controller(tpl: Templates, bounds: Bounds, structure="pi-pole", *, pl
         k_t = int(np.argmax(viol_pts))
         tightest = (float(search.freqs[k_t]), float(viol_pts[k_t]), "bounds")
     omega, per_w = _spec_excess(tpl, parts, G)
-    if check is not None and plants_tf is None and check.stable.size == len(tfs):
+    if measured is not None:
+        stab = nyquist_stable(tpl.response(measured).T * freqresp(G, measured)[None, :], measured)
+    elif check is not None and plants_tf is None and check.stable.size == len(tfs):
         stab = np.asarray(check.stable, bool)  # the verification's closed loops are these (same plants, same G)
     else:
         Gss = control.ss(G)
@@ -675,6 +713,9 @@ def design_controller(tpl: Templates, bounds: Bounds, structure="pi-pole", *, pl
         if ok:
             msg = (f"all specifications met within {tol:g} dB on a dense check of every plant; "
                    f"tightest: {tightest[2]} at {tightest[0]:.4g} rad/s")
+            if measured is not None:
+                msg += ("; checked at the measured frequencies, closed-loop stability by the Nyquist criterion "
+                        "on the measured band (plants declared stable)")
         elif not feasible:
             msg = ("no design of this structure meets the bounds with every plant stable "
                    "-- try another structure or ranges")
@@ -682,7 +723,7 @@ def design_controller(tpl: Templates, bounds: Bounds, structure="pi-pole", *, pl
             bad = [f"{k} by {v:.3g} at {w:.4g}" for k, (v, _, w) in
                    ((k, check.worst(k)) for k in check.violations) if v > tol]
             bad += list(check.problems)
-            unstable = [i for i, ok_i in enumerate(check.stable) if not ok_i]
+            unstable = [i for i, ok_i in enumerate(stab) if not ok_i]
             if unstable:
                 bad.append(f"closed loop unstable for plant(s) {unstable}")
             if not bad:
