@@ -124,8 +124,9 @@ __all__ = [
     "critical_frequencies", "db", "design_controller", "design_frequencies", "design_prefilter", "disk_worst",
     "feedback", "freqresp", "grid", "input_disturbance_bound", "intersect", "lft_bound", "lft_coefficients",
     "magnitude_spec", "margins_from_stability_spec", "measured_frequencies", "meets_bounds", "multiply",
-    "nichols_coordinates", "noise_bound", "nominal_loop", "nyquist_stable", "outer_inner", "pairs", "plant_set", "plot_bounds",
-    "plot_nichols", "plot_worst_case", "qftex1", "qftex11", "qftex1_plants", "qftex2", "qftex3", "qftex5", "qftex6",
-    "qftex8", "qftex8_inner", "radius_values", "sensitivity_bound", "shape_prefilter", "solve", "spec_bound",
-    "stability_bound", "stability_spec_from_margins", "templates", "tf_coefficients", "tracking_bound", "verify",
+    "nichols_coordinates", "noise_bound", "nominal_loop", "nyquist_stable", "outer_inner", "pairs", "plant_set",
+    "plot_bounds", "plot_nichols", "plot_worst_case", "qftex1", "qftex11", "qftex1_plants", "qftex2", "qftex3",
+    "qftex5", "qftex6", "qftex8", "qftex8_inner", "radius_values", "sensitivity_bound", "shape_prefilter", "solve",
+    "spec_bound", "stability_bound", "stability_spec_from_margins", "templates", "tf_coefficients", "tracking_bound",
+    "verify",
 ]
