@@ -56,3 +56,41 @@ def test_a_design_on_measured_plants_is_stable_and_meets_the_specs():
     L = np.column_stack([p(1j * w) for p in plants]) * d.G(1j * w)[:, None]
     assert db(L / (1 + L)).max() <= db(1.3) + 0.01
     assert db(1 / (1 + L[w <= 1.0])).max() <= db(0.3) + 0.01
+
+
+def test_qftex11_automatic_design_on_the_measured_plant():
+    """The demo's measured isolator (tests/data/qft/lorddata.mat, from github.com/oygx210/QFT ``QFTDemos/``):
+    the search, started from the demo's controller (which exceeds both specs on the measured response) in its
+    structure, finds one that meets |T| <= 2 at every measured frequency and |S| <= 0.1 over 75-225 Hz, checked
+    here by brute force on the measured data, with the loop stable by the Nyquist count; it costs less gain at
+    6000 Hz than the demo's."""
+    from pathlib import Path
+
+    from scipy.io import loadmat
+
+    data = loadmat(Path(__file__).parent / "data" / "qft" / "lorddata.mat")
+    pb = qft.qftex11(data["frf1"], data["frf2"])
+    P, G0 = pb.published["P"], pb.published["G"]
+    w = np.asarray(P.omega)
+    Pw = np.asarray(P.frdata[0, 0])
+    band = pb.spec("sensitivity").band
+    in_band = (w >= band[0]) & (w <= band[1])
+
+    def excess(G):
+        L = Pw * G(1j * w)
+        return (db(L / (1 + L)) - db(2.0)).max(), (db(1 / (1 + L[in_band])) - db(0.1)).max()
+
+    assert max(excess(G0)) > 0.1  # the demo's controller does not meet the specs on the measured response
+    assert nyquist_stable(Pw * G0(1j * w), w)
+    tpl = qft.plant_set([P], np.unique(np.r_[w[::8], w[in_band]]))
+    bounds = qft.compute_bounds(tpl, pb.specs, phase_step=2.0)
+    st = qft.Structure(zeros=2, complex_zeros=1, poles=1, complex_poles=2)  # the demo's C0: its elements
+    with pytest.raises(ValueError, match="stable_plants=True"):
+        qft.design_controller(tpl, bounds, st)
+    d = qft.design_controller(tpl, bounds, st, initial=G0, stable_plants=True, seed=0, phase_step=None,
+                              n_omega=None, corner_range=(0.1, 1e5), omega_hf=2 * np.pi * 6000, maxiter=60,
+                              popsize=10, restarts=0)
+    assert d.success, d.message
+    assert max(excess(d.G)) <= 0.01
+    assert nyquist_stable(Pw * d.G(1j * w), w)
+    assert d.cost_db < db(G0(2j * np.pi * 6000))
