@@ -30,6 +30,9 @@ for *every* plant of an uncertainty set, with the least "cost of feedback"
 6. **Plots** (:mod:`~mechrepro.qft.plot`): :func:`plot_nichols`,
    :func:`plot_bounds`, :func:`plot_worst_case`.
 
+:mod:`~mechrepro.qft.arithmetic` combines plant sets (:func:`multiply`, :func:`add`, :func:`feedback`: the
+toolbox's template arithmetic) and sets up the inner stage of an outer-inner cascade (:func:`outer_inner`).
+
 :mod:`~mechrepro.qft.examples` holds published problems (the QFT toolbox's
 ``qftex1``, ``qftex2`` and the ACC benchmark ``qftex5``) and
 :func:`~mechrepro.qft.examples.solve`, the whole pipeline in one call.
@@ -56,6 +59,7 @@ References
   Feedback Theory: Fundamentals and Applications*, 2nd ed., CRC Press.
 """
 
+from .arithmetic import OuterInner, add, feedback, multiply, outer_inner, pairs
 from .bounds import (
     Bounds,
     bound,
@@ -80,9 +84,24 @@ from .design import (
     design_frequencies,
     design_prefilter,
     nominal_loop,
+    shape_prefilter,
 )
-from .examples import Problem, Solution, qftex1, qftex1_plants, qftex2, qftex3, qftex5, qftex6, qftex8, qftex11, solve
+from .examples import (
+    Problem,
+    Solution,
+    qftex1,
+    qftex1_plants,
+    qftex2,
+    qftex3,
+    qftex5,
+    qftex6,
+    qftex8,
+    qftex8_inner,
+    qftex11,
+    solve,
+)
 from .frequency import check_omega, db, freqresp, magnitude_spec, nichols_coordinates, tf_coefficients
+from .nyquist import nyquist_stable
 from .plants import Templates, grid, measured_frequencies, plant_set, templates
 from .plot import plot_bounds, plot_nichols, plot_worst_case
 from .specs import (
@@ -99,13 +118,15 @@ from .specs import (
 from .verification import Verification, critical_frequencies, verify
 
 __all__ = [
-    "BandedWeight", "Bounds", "ControllerDesign", "KINDS", "NAMED_STRUCTURES", "PrefilterDesign", "Problem", "Solution",
-    "Spec", "Structure", "Templates", "Verification", "as_structure", "bound", "bound_violation", "check_omega",
-    "closed_loop", "compute_bounds", "control_effort_bound", "controller_tf", "critical_frequencies", "db",
-    "design_controller", "design_frequencies", "design_prefilter", "disk_worst", "freqresp", "grid",
-    "input_disturbance_bound", "intersect", "lft_bound", "lft_coefficients", "magnitude_spec",
-    "margins_from_stability_spec", "measured_frequencies", "meets_bounds", "nichols_coordinates", "noise_bound",
-    "nominal_loop", "plant_set", "plot_bounds", "plot_nichols", "plot_worst_case", "qftex1", "qftex11", "qftex1_plants",
-    "qftex2", "qftex3", "qftex5", "qftex6", "qftex8", "radius_values", "sensitivity_bound", "solve", "spec_bound",
-    "stability_bound", "stability_spec_from_margins", "templates", "tf_coefficients", "tracking_bound", "verify",
+    "BandedWeight", "Bounds", "ControllerDesign", "KINDS", "NAMED_STRUCTURES", "OuterInner", "PrefilterDesign",
+    "Problem", "Solution", "Spec", "Structure", "Templates", "Verification", "add", "as_structure", "bound",
+    "bound_violation", "check_omega", "closed_loop", "compute_bounds", "control_effort_bound", "controller_tf",
+    "critical_frequencies", "db", "design_controller", "design_frequencies", "design_prefilter", "disk_worst",
+    "feedback", "freqresp", "grid", "input_disturbance_bound", "intersect", "lft_bound", "lft_coefficients",
+    "magnitude_spec", "margins_from_stability_spec", "measured_frequencies", "meets_bounds", "multiply",
+    "nichols_coordinates", "noise_bound", "nominal_loop", "nyquist_stable", "outer_inner", "pairs", "plant_set",
+    "plot_bounds", "plot_nichols", "plot_worst_case", "qftex1", "qftex11", "qftex1_plants", "qftex2", "qftex3",
+    "qftex5", "qftex6", "qftex8", "qftex8_inner", "radius_values", "sensitivity_bound", "shape_prefilter", "solve",
+    "spec_bound", "stability_bound", "stability_spec_from_margins", "templates", "tf_coefficients", "tracking_bound",
+    "verify",
 ]

@@ -51,15 +51,16 @@ from scipy import optimize
 
 from ..validation import nonnegative, positive
 from . import kernels
-from .bounds import Bounds, intersect, spec_bound
+from .bounds import Bounds, _phase_grid, intersect, spec_bound
 from .controllers import Structure, as_structure
 from .frequency import check_omega, db, freqresp, magnitude_spec, nichols_coordinates, tf_coefficients
-from .plants import Templates
-from .specs import disk_worst, radius_values
+from .nyquist import nyquist_stable
+from .plants import Templates, measured_frequencies
+from .specs import Spec, closed_loop, disk_worst, radius_values
 from .verification import Verification, critical_frequencies, verify
 
 __all__ = ["ControllerDesign", "PrefilterDesign", "design_controller", "design_prefilter", "design_frequencies",
-           "nominal_loop"]
+           "nominal_loop", "shape_prefilter"]
 
 
 def nominal_loop(tpl: Templates, G, omega=None) -> np.ndarray:
@@ -298,6 +299,12 @@ _KIND_CODE = {"stability": 0, "noise": 0, "sensitivity": 1, "input_disturbance":
               "tracking": 4}
 
 
+def _same_grid(step, phase: np.ndarray) -> bool:
+    """True if a phase step [deg] or a grid of phases gives the grid ``phase``."""
+    grid = _phase_grid(step)
+    return grid.shape == phase.shape and bool(np.allclose(grid, phase, rtol=0, atol=1e-9))
+
+
 def _spec_excess(tpl, parts, G) -> tuple[np.ndarray, np.ndarray]:
     """Worst excess (dB) over all plants of the parts' specifications at their bound frequencies, for one G
     (parts without a spec: their bound violation)."""
@@ -351,11 +358,11 @@ class _Search:
     highest bound (where the template no longer changes shape).
     """
 
-    def __init__(self, tpl, parts, structure, box, stab_tfs, robust, margin_db, w_hf):
+    def __init__(self, tpl, parts, structure, box, stab_tfs, robust, margin_db, w_hf, measured=None):
         self.tpl, self.parts, self.structure, self.box = tpl, parts, structure, box
         self.lo, self.hi = np.array([a for a, _ in box]), np.array([b for _, b in box])
         self.margin_db, self.robust = margin_db, robust
-        can_eval = tpl.plant is not None or tpl.systems is not None
+        can_eval = (tpl.plant is not None or tpl.systems is not None) and measured is None
         pts, groups = [], []
         for j, b in enumerate(parts):
             f, bi = list(b.omega), list(range(b.omega.size))
@@ -366,8 +373,15 @@ class _Search:
             groups.append((j, len(pts) + np.arange(len(f)), np.asarray(bi, int)))
             pts += f
         self.freqs = np.asarray(pts, float)
+        if measured is not None:  # loop points only where the plants are known: the nearest measured frequency
+            k = np.clip(np.searchsorted(measured, self.freqs), 1, measured.size - 1)
+            near = np.where(np.abs(measured[k - 1] - self.freqs) <= np.abs(measured[k] - self.freqs), k - 1, k)
+            self.freqs = measured[near]
         self.groups = groups
         if can_eval:
+            uniq, inv = np.unique(self.freqs, return_inverse=True)
+            self.P0 = tpl.response(uniq)[:, tpl.nominal_index][inv]
+        elif measured is not None:  # known at the measured frequencies (the points were moved onto them)
             uniq, inv = np.unique(self.freqs, return_inverse=True)
             self.P0 = tpl.response(uniq)[:, tpl.nominal_index][inv]
         else:  # templates only at their frequencies: above the highest, an integrator-free extrapolation is
@@ -376,11 +390,25 @@ class _Search:
             self.P0 = np.array([tpl.P[tpl.index(min(f, top)), tpl.nominal_index] for f in self.freqs])
         self.s = 1j * self.freqs
         self.s_hf = np.array([1j * w_hf])
-        N, D = _padded(stab_tfs)
         idx = slice(None) if robust else slice(tpl.nominal_index, tpl.nominal_index + 1)
-        self.N, self.D = N[idx], D[idx]
         k0 = tpl.nominal_index if robust else 0
+        self.measured = measured
+        if measured is not None:  # measured plants: the Nyquist criterion on their band (nyquist_stable)
+            self.P_meas = tpl.response(measured)[:, idx].T  # (n_p, n_w)
+            self.k0 = k0
+            return
+        N, D = _padded(stab_tfs)
+        self.N, self.D = N[idx], D[idx]
         self.N0, self.D0 = self.N[k0:k0 + 1], self.D[k0:k0 + 1]  # the nominal plant: the cheap first test
+
+    def _stable(self, X, num, den, nominal: bool) -> np.ndarray:
+        """(S, n_plants) closed-loop stability of candidates: Routh tests, or Nyquist on measured plants."""
+        if self.measured is None:
+            return kernels.closed_loop_hurwitz(self.N0 if nominal else self.N, self.D0 if nominal else self.D,
+                                               num, den)
+        P = self.P_meas[self.k0:self.k0 + 1] if nominal else self.P_meas
+        G = self.structure.response(X, 1j * self.measured)  # (S, n_w)
+        return nyquist_stable(G[:, None, :] * P[None, :, :], self.measured)
 
     def _bounds(self, X):
         """(violations (S, n_pts) [dB], cost (S,) [dB]) of candidates X (n_vars, S) against the bounds."""
@@ -399,7 +427,7 @@ class _Search:
     def evaluate(self, X):
         """(violations (S, n_pts) in dB, cost (S,), stable (S, n_plants)) for candidates X (n_vars, S)."""
         viol, cost = self._bounds(X)
-        return viol, cost, kernels.closed_loop_hurwitz(self.N, self.D, *self._polynomials(X))
+        return viol, cost, self._stable(X, *self._polynomials(X), False)
 
     def penalised(self, X):
         """The search's cost of candidates X ((n_vars,) or (n_vars, S)): feasible ones their cost [dB].
@@ -417,11 +445,12 @@ class _Search:
         out = np.empty(excess.shape)
         bad = excess > 0
         if np.any(bad):
-            nominal = kernels.closed_loop_hurwitz(self.N0, self.D0, num[bad], den[bad])[:, 0]
+            nominal = self._stable(X[:, bad], num[bad], den[bad], True)[:, 0]
             out[bad] = 1e4 + 100.0 * excess[bad] + 1e3 * ~nominal
         if not np.all(bad):
-            unstable = np.sum(~kernels.closed_loop_hurwitz(self.N, self.D, num[~bad], den[~bad]), axis=1)
-            out[~bad] = np.where(unstable > 0, 1e4 + 1e3 * (1.0 + unstable / self.N.shape[0]), cost[~bad])
+            stab = self._stable(X[:, ~bad], num[~bad], den[~bad], False)
+            unstable = np.sum(~stab, axis=1)
+            out[~bad] = np.where(unstable > 0, 1e4 + 1e3 * (1.0 + unstable / stab.shape[1]), cost[~bad])
         return np.where(np.isfinite(out), out, 1e12)
 
     def _initial(self, x0, n, seed, spread):
@@ -476,7 +505,8 @@ def design_controller(tpl: Templates, bounds: Bounds, structure="pi-pole", *, pl
                       gain_range=(1e-4, 1e6), corner_range=None, zeta_range=(0.05, 2.0), seed: int = 0,
                       maxiter: int = 400, popsize: int = 20, restarts: int = 2, n_omega: int | None = 36,
                       phase_step: float | None = 0.5, refine: int = 4, tol_db: float = 0.01,
-                      hf_decades: float = 1.5, pade_order: int = 8) -> ControllerDesign:
+                      hf_decades: float = 1.5, pade_order: int = 8, initial=None,
+                      stable_plants: bool = False) -> ControllerDesign:
     """Automatic loop shaping: the least high-frequency-gain controller of a structure meeting all bounds.
 
     The result is verified on every plant at every frequency (see the module docstring for the steps).
@@ -518,10 +548,11 @@ def design_controller(tpl: Templates, bounds: Bounds, structure="pi-pole", *, pl
         Number of log-spaced design frequencies over the band of ``bounds`` at which
         each specification's bounds are computed (within its own band); None or 0:
         only the frequencies of ``bounds`` (and refinements).
-    phase_step : float or None
+    phase_step : float, array_like or None
         Phase grid step [deg] of the bounds used by the search, recomputed from the specs
         (a fine grid keeps the interpolation between grid phases at the steep sides of
-        the bounds from over-estimating violations); None: the grid of ``bounds``.
+        the bounds from over-estimating violations), or the grid's phases (one turn, any spacing);
+        None: the grid of ``bounds``.
     refine : int
         Maximum number of refinements (a bound added at the worst frequency of a
         failed verification, then a new search from the last design).
@@ -534,6 +565,17 @@ def design_controller(tpl: Templates, bounds: Bounds, structure="pi-pole", *, pl
         for two more decades (where the template no longer changes shape).
     pade_order : int
         Padé order of a plant delay in the stability tests.
+    stable_plants : bool
+        For measured (FRD) plants without ``plants_tf``: declare them open-loop stable, so that closed-loop
+        stability is decided by the Nyquist criterion on the measured band
+        (:func:`~mechrepro.qft.nyquist.nyquist_stable`, with ``1 + L`` assumed in the right half-plane
+        outside it, and checked at its ends). The bounds are used at the frequencies given (no densifying:
+        the plants are known only where measured), refinements add bounds at measured frequencies.
+    initial : control LTI, optional
+        An initial controller of the structure (the toolbox's ``lpshape(wl, bdb, L0, G0)``), its fixed
+        elements included (:class:`~mechrepro.qft.controllers.Structure` ``fixed``): the search starts from a
+        cloud around it (0.1 decade) that keeps it, and only if nothing feasible is found there searches the
+        whole box (which still holds it). A controller outside the search box is clipped into it.
 
     Returns
     -------
@@ -546,7 +588,7 @@ def design_controller(tpl: Templates, bounds: Bounds, structure="pi-pole", *, pl
     ValueError
         For inconsistent inputs: ``tpl`` or ``bounds`` of the wrong type, an unknown structure, no rational
         plants, a wrong plant count, or a range, ``phase_step``, ``omega_hf``, ``margin_db`` or ``tol_db`` out of
-        range.
+        range; an ``initial`` controller that does not have the structure's elements.
 
     References
     ----------
@@ -567,19 +609,34 @@ def design_controller(tpl: Templates, bounds: Bounds, structure="pi-pole", *, pl
     if not isinstance(bounds, Bounds):
         raise ValueError(f"bounds must be a Bounds, got {type(bounds).__name__}")
     st = as_structure(structure)
+    if initial is not None:
+        if not isinstance(initial, control.LTI):
+            raise ValueError(f"initial must be a python-control system (a controller of the structure), got "
+                             f"{type(initial).__name__}")
+        st.encode(initial)  # a controller without the structure's elements is refused before any work
     tfs = tpl.rational_plants(pade_order) if plants_tf is None else list(plants_tf)
-    if not tfs:
+    measured = measured_frequencies(tpl.systems or ()) if plants_tf is None else np.array([])
+    measured = measured if measured.size else None
+    if measured is not None and not stable_plants:
+        raise ValueError("design_controller needs the plants as transfer functions to check closed-loop stability: "
+                         "measured (FRD) plants have none; pass plants_tf= (a rational model) or, for plants known "
+                         "to be open-loop stable, stable_plants=True (the Nyquist criterion on the measured band)")
+    if not tfs and measured is None:
         raise ValueError("design_controller needs the plants as transfer functions to check closed-loop stability: "
                          "pass plants_tf= or build the template from a plant callable that works with s = tf('s')")
-    if len(tfs) != tpl.n_plants:
+    if measured is None and len(tfs) != tpl.n_plants:
         raise ValueError(f"plants_tf has {len(tfs)} plants, the template {tpl.n_plants}")
     parts = list(bounds.parts or (bounds,))
     verifiable = all(p.spec is not None for p in parts)
     w_all = bounds.omega
     w_max, w_min = float(w_all.max()), float(w_all.min())
-    step = float(bounds.phase[1] - bounds.phase[0]) if phase_step is None else float(positive("phase_step",
-                                                                                            phase_step))
-    can_eval = tpl.plant is not None or tpl.systems is not None
+    if phase_step is None:  # the grid of the given bounds, uniform or not
+        step = bounds.phase
+    elif np.ndim(phase_step) == 1:
+        step = _phase_grid(phase_step)
+    else:
+        step = float(positive("phase_step", phase_step))
+    can_eval = (tpl.plant is not None or tpl.systems is not None) and measured is None
     if verifiable:
         dense = w_all
         if can_eval and n_omega:
@@ -596,7 +653,7 @@ def design_controller(tpl: Templates, bounds: Bounds, structure="pi-pole", *, pl
                     ws = np.union1d(ws, design_frequencies(w_max, hi, max(2, int(8 * hf_decades) + 1)))
             ws = np.union1d(ws, critical)
             ws = np.union1d(p.omega, ws[(ws >= lo * (1 - 1e-12)) & (ws <= hi * (1 + 1e-12))])
-            if not np.isclose(step, p.phase[1] - p.phase[0]) or ws.size > p.omega.size:
+            if not _same_grid(step, p.phase) or ws.size > p.omega.size:
                 p = spec_bound(tpl, p.spec, omega=ws, phase_step=step)
             new_parts.append(p)
         parts = new_parts
@@ -605,10 +662,11 @@ def design_controller(tpl: Templates, bounds: Bounds, structure="pi-pole", *, pl
     box = st.search_box(gain_range, corner, zeta_range)
     margin = float(nonnegative("margin_db", margin_db))
     tol = float(nonnegative("tol_db", tol_db))
-    added, x, f, check = [], None, np.inf, None
-    rounds = 1 + int(refine) if verifiable and can_eval else 1
+    x0 = None if initial is None else np.clip(st.encode(initial), [a for a, _ in box], [b for _, b in box])
+    added, x, f, check = [], x0, np.inf, None
+    rounds = 1 + int(refine) if verifiable and (can_eval or measured is not None) else 1
     for attempt in range(rounds):
-        search = _Search(tpl, parts, st, box, tfs, robust_stability, margin, w_hf)
+        search = _Search(tpl, parts, st, box, tfs, robust_stability, margin, w_hf, measured)
         x, f = search.run(seed, maxiter, popsize, restarts, x0=x)
         if not verifiable:
             break
@@ -637,7 +695,9 @@ def design_controller(tpl: Templates, bounds: Bounds, structure="pi-pole", *, pl
         k_t = int(np.argmax(viol_pts))
         tightest = (float(search.freqs[k_t]), float(viol_pts[k_t]), "bounds")
     omega, per_w = _spec_excess(tpl, parts, G)
-    if check is not None and plants_tf is None and check.stable.size == len(tfs):
+    if measured is not None:
+        stab = nyquist_stable(tpl.response(measured).T * freqresp(G, measured)[None, :], measured)
+    elif check is not None and plants_tf is None and check.stable.size == len(tfs):
         stab = np.asarray(check.stable, bool)  # the verification's closed loops are these (same plants, same G)
     else:
         Gss = control.ss(G)
@@ -653,6 +713,9 @@ def design_controller(tpl: Templates, bounds: Bounds, structure="pi-pole", *, pl
         if ok:
             msg = (f"all specifications met within {tol:g} dB on a dense check of every plant; "
                    f"tightest: {tightest[2]} at {tightest[0]:.4g} rad/s")
+            if measured is not None:
+                msg += ("; checked at the measured frequencies, closed-loop stability by the Nyquist criterion "
+                        "on the measured band (plants declared stable)")
         elif not feasible:
             msg = ("no design of this structure meets the bounds with every plant stable "
                    "-- try another structure or ranges")
@@ -660,7 +723,7 @@ def design_controller(tpl: Templates, bounds: Bounds, structure="pi-pole", *, pl
             bad = [f"{k} by {v:.3g} at {w:.4g}" for k, (v, _, w) in
                    ((k, check.worst(k)) for k in check.violations) if v > tol]
             bad += list(check.problems)
-            unstable = [i for i, ok_i in enumerate(check.stable) if not ok_i]
+            unstable = [i for i, ok_i in enumerate(stab) if not ok_i]
             if unstable:
                 bad.append(f"closed loop unstable for plant(s) {unstable}")
             if not bad:
@@ -692,7 +755,7 @@ def _parameters(st: Structure, x) -> dict:
 
 @dataclass(frozen=True, eq=False)
 class PrefilterDesign:
-    """Result of :func:`design_prefilter`: the prefilter and its tracking margin per frequency.
+    """Result of :func:`design_prefilter` or :func:`shape_prefilter`: the prefilter and its margin per frequency.
 
     Built by :func:`design_prefilter`; the constructor does not check its arguments.
 
@@ -745,7 +808,7 @@ class PrefilterDesign:
             frequency [rad/s], and the size of the grid.
         """
         p = ", ".join(f"{k} = {v:.6g}" for k, v in self.params.items())
-        return (f"QFT prefilter ({self.structure}, {'met' if self.success else 'NOT MET'}): {p}; worst tracking "
+        return (f"QFT prefilter ({self.structure}, {'met' if self.success else 'NOT MET'}): {p}; worst "
                 f"margin {self.worst_margin:.3f} dB at {self.worst_omega:.4g} rad/s over {self.omega.size} "
                 "frequencies")
 
@@ -856,3 +919,154 @@ def design_prefilter(plants, G, upper, lower, omega, *, structure: str = "second
     tol = float(nonnegative("tol_db", tol_db))
     return PrefilterDesign(F=F, structure=structure, params=params, omega=w, margins=m,
                            success=bool(m.min() >= -tol))
+
+
+def _spec_closed_loops(plants, G, sp, w: np.ndarray) -> np.ndarray:
+    """|X_i(jω)| [dB] (n_w, n_p) of one specification's closed loop for every plant (disk worst case included)."""
+    P = plants.response(w) if isinstance(plants, Templates) else np.column_stack([freqresp(t, w) for t in plants])
+    Gw = freqresp(G, w)[:, None]
+    with np.errstate(all="ignore"):
+        if sp.kind == "general":
+            cl = np.empty(P.shape, complex)
+            for k, x in enumerate(w):
+                A, B, C, D = (np.broadcast_to(np.asarray(c, complex), P.shape[1:])
+                              for c in sp.coefficients(P[k], float(x)))
+                cl[k] = (A + B * Gw[k]) / (C + D * Gw[k])
+            return db(cl)
+        if sp.radius is not None:
+            return db(disk_worst(sp.kind, P, np.ones_like(P), Gw, np.ones_like(Gw),
+                                 radius_values(sp.radius, w, P.shape[1])))
+        return db(closed_loop(sp.kind, P, P * Gw))
+
+
+def shape_prefilter(plants, G, specs, omega, *, structure: str = "first-order", n_omega: int = 200,
+                    tol_db: float = 0.01) -> PrefilterDesign:
+    """Prefilter design for any closed loop it enters, the toolbox's ``pfshape(ptype, ...)``.
+
+    With the controller ``G`` given, ``F`` must bring ``|F X_i(jω)|`` within every specification for every
+    plant: below the upper limit of each spec with ``prefiltered=True`` (any kind, per-plant weights and
+    disks included), and between the models of a tracking spec. Without tracking, the prefilter with the
+    widest bandwidth that meets them all is returned (a slower prefilter meets an upper limit more easily:
+    the least sluggish one is wanted); with tracking, the one with the largest worst margin (as
+    :func:`design_prefilter`).
+
+    Parameters
+    ----------
+    plants : Templates or sequence of control LTI
+        The plant set.
+    G : control LTI
+        The controller.
+    specs : sequence of Spec
+        The specifications; those neither prefiltered nor tracking are ignored (``F`` does not enter them).
+    omega : array_like
+        Frequencies [rad/s] of the check (the toolbox's ``w``): ``n_omega`` log-spaced ones from the lowest
+        to the highest, plus these, each spec checked inside its own band.
+    structure : str
+        ``"first-order"`` ``F = a/(s + a)`` or ``"second-order"`` ``F = ω_n²/(s² + 2ζω_n s + ω_n²)``.
+    n_omega : int
+        Density of the check grid.
+    tol_db : float
+        Tolerance [dB] of the verdict.
+
+    Returns
+    -------
+    PrefilterDesign
+        ``margins`` per frequency: the least, over the specs that apply there, of the limit minus the worst
+        plant's ``|F X_i|`` [dB] (and ``|F X_i|`` minus the lower model for tracking); ``success`` if the
+        worst is at least ``-tol_db``.
+
+    Raises
+    ------
+    ValueError
+        For no spec that involves the prefilter, a spec object of the wrong type, a bad ``omega``,
+        ``n_omega`` or ``tol_db``, or an unknown structure.
+
+    References
+    ----------
+    Borghesani, Chait and Yaniv (2003), *QFT Toolbox User's Guide*, ch. 3 ("Design (Pre-Filter Shaping)"),
+    ch. 7 (``pfshape``, its ptype table) and ch. 5 Example 9 (``pfshape(4, ...)``, a control-effort limit).
+
+    Examples
+    --------
+    >>> from mechrepro.qft.specs import Spec
+    >>> s = control.tf("s")
+    >>> plants, G = [10 / (s * (s + 1)), 20 / (s * (s + 1))], 2 * (s + 1) / (s / 50 + 1)
+    >>> pre = shape_prefilter(plants, G, [Spec("control_effort", 3.0, prefiltered=True)], [0.1, 1000.0])
+    >>> pre.success, pre.structure
+    (True, 'first-order')
+    """
+    specs = list(specs)
+    for sp in specs:
+        if not isinstance(sp, Spec):
+            raise ValueError(f"specs must be qft.Spec objects, got {type(sp).__name__}")
+    used = [sp for sp in specs if sp.prefiltered or sp.kind == "tracking"]
+    if not used:
+        raise ValueError("no specification involves the prefilter: give tracking or prefiltered=True specs")
+    w0 = check_omega(omega)
+    w = np.union1d(np.geomspace(w0.min(), w0.max(), int(positive("n_omega", n_omega))) if w0.size > 1 else w0, w0)
+    tol = float(nonnegative("tol_db", tol_db))
+    lo_req = np.full(w.size, -np.inf)  # |F| dB must be >= lo_req and <= hi_req at each frequency
+    hi_req = np.full(w.size, np.inf)
+    for sp in used:
+        on = sp.applies(w)
+        if not on.any():
+            continue
+        x = w[on]
+        if sp.kind == "tracking":
+            T = db(_closed_loops(plants, G, x))
+            lo_db, hi_db = sp.limits(x)
+            lo_req[on] = np.maximum(lo_req[on], lo_db - T.min(axis=1))
+            hi_req[on] = np.minimum(hi_req[on], hi_db - T.max(axis=1))
+        else:
+            X = _spec_closed_loops(plants, G, sp, x)
+            n_p = X.shape[1]
+            hi_req[on] = np.minimum(hi_req[on], np.nanmin(sp.plant_limits_db(x, n_p) - X, axis=1))
+    tracking = bool(np.any(np.isfinite(lo_req)))
+    lw = np.log10(w)
+    box = (lw.min() - 2.0, lw.max() + 2.0)
+    if structure == "first-order":
+        grid_pts = np.linspace(*box, 801)[:, None]
+
+        def fmag(p):
+            a = 10.0 ** p[..., :1]
+            return db(a / np.sqrt(a * a + w * w))
+    elif structure == "second-order":
+        g1, g2 = np.meshgrid(np.linspace(*box, 161), np.linspace(0.2, 3.0, 57), indexing="ij")
+        grid_pts = np.column_stack([g1.ravel(), g2.ravel()])
+
+        def fmag(p):
+            wn, z = 10.0 ** p[..., :1], p[..., 1:2]
+            return db(wn * wn / np.sqrt((wn * wn - w * w) ** 2 + (2 * z * wn * w) ** 2))
+    else:
+        raise ValueError(f"structure must be 'first-order' or 'second-order', got {structure!r}")
+
+    def margins(p):
+        f = fmag(np.asarray(p, float))
+        return np.minimum(f - lo_req, hi_req - f)
+
+    score = margins(grid_pts).min(axis=-1)
+    if tracking or not np.any(score >= 0):  # the best worst margin
+        p = grid_pts[int(np.argmax(score))]
+        res = optimize.minimize(lambda q: -float(margins(q[None])[0].min()), p, method="Nelder-Mead",
+                                bounds=[box] if structure == "first-order" else [box, (0.2, 3.0)],
+                                options={"xatol": 1e-10, "fatol": 1e-12, "maxiter": 4000})
+        p = res.x if -res.fun >= score.max() else p
+    else:  # the widest bandwidth that meets every limit, refined by bisection on the corner between grid points
+        ok = np.flatnonzero(score >= 0)
+        p = grid_pts[ok[np.argmax(grid_pts[ok, 0])]].copy()
+        step = grid_pts[1, 0] - grid_pts[0, 0] if structure == "first-order" else (box[1] - box[0]) / 160
+        lo, hi = p[0], min(p[0] + step, box[1])
+        for _ in range(50):
+            mid = 0.5 * (lo + hi)
+            q = p.copy()
+            q[0] = mid
+            lo, hi = (mid, hi) if margins(q[None])[0].min() >= 0 else (lo, mid)
+        p[0] = lo
+    m = margins(p[None])[0]
+    if structure == "first-order":
+        a = 10.0 ** p[0]
+        F, params = control.tf([a], [1.0, a]), {"a": float(a)}
+    else:
+        wn, z = 10.0 ** p[0], float(p[1])
+        F, params = control.tf([wn * wn], [1.0, 2 * z * wn, wn * wn]), {"omega_n": float(wn), "zeta": z}
+    return PrefilterDesign(F=F, structure=structure, params=params, omega=w, margins=m, success=bool(m.min() >= -tol))

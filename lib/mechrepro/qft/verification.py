@@ -376,6 +376,9 @@ def _general_closed_loop(sp: Spec, P: np.ndarray, G: np.ndarray, w: np.ndarray) 
     """``(A + B G)/(C + D G)`` (n_w, n_p) of a general spec, its coefficients evaluated frequency by frequency."""
     out = np.empty(P.shape, complex)
     with np.errstate(all="ignore"):
+        if getattr(sp.coefficients, "vectorised", False):  # coefficients(P (n_w, n_p), omega (n_w,)) at once
+            A, B, C, D = (np.broadcast_to(np.asarray(c, complex), P.shape) for c in sp.coefficients(P, w))
+            return (A + B * G[:, None]) / (C + D * G[:, None])
         for k, wk in enumerate(w):
             A, B, C, D = (np.broadcast_to(np.asarray(c, complex), P.shape[1:]) for c in sp.coefficients(P[k], float(wk)))
             out[k] = (A + B * G[k]) / (C + D * G[k])
@@ -488,7 +491,7 @@ def verify(plants, G, F=None, *, specs: Sequence[Spec] | None = None, stability=
     G : control LTI
         The controller.
     F : control LTI, optional
-        The prefilter (default 1).
+        The prefilter (default 1): in tracking and in every spec with ``prefiltered=True``.
     specs : sequence of Spec, optional
         The specifications to check; the keywords below add to them.
     stability : float, array_like, callable or control LTI, optional
@@ -607,6 +610,9 @@ def verify(plants, G, F=None, *, specs: Sequence[Spec] | None = None, stability=
             else:  # disk uncertainty: the exact worst case over each plant's disk
                 cl = disk_worst(sp.kind, N, D, Gn[:, None], Gd[:, None], radius_values(sp.radius, x, ps.n))
             lo_db, hi_db = sp.limits(x)
+            if sp.prefiltered:  # |F X|: the closed loop seen through the prefilter
+                Fn, Fd = _system_parts(Fc, x)
+                cl = cl * (Fn / Fd)[:, None]
             with np.errstate(all="ignore"):
                 if spread:
                     m = db(cl)
