@@ -36,7 +36,7 @@ from .evidence import (
 
 __all__ = ["BADGE_COLOURS", "bottom_line", "box_phrase", "claim_anchor", "claims_table_html", "finding_comparison",
            "format_like", "glossary_link", "pretty_printed", "pretty_unit", "record_evidence", "share_text",
-           "shown_value", "times_ten", "verdict_html", "verdict_title"]
+           "shown_value", "symbols_html", "times_ten", "verdict_html", "verdict_title"]
 
 #: colours of the evidence classes (badges, scoreboard chart)
 BADGE_COLOURS = {
