@@ -368,7 +368,7 @@ def run_up_spectra(rotor: rt.Rotor, run: rt.RunUp, analysis: SpectrumAnalysis = 
     freqs = np.geomspace(f_lo, f_hi, WAVELET_GRID)
     amp = hht.cwt_amplitude(sig, fs, freqs, wavelet=analysis.wavelet)
     w_order = hht.read_at(amp, freqs, centres[:, None] * rot_hz[None, :]).mean(axis=1)
-    w_freq = hht.read_at(amp, freqs, np.repeat(centres[:, None] / (2 * math.pi), sig.size, axis=1)).mean(axis=1)
+    w_freq = hht.read_at(amp, freqs, centres[:, None] / (2 * math.pi)).mean(axis=1)  # a fixed frequency per row
     return RunUpSpectra(centres, h_order, h_freq, w_order, w_freq, imfs.shape[0], fs, duration=sig.size / fs)
 
 

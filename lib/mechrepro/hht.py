@@ -504,6 +504,13 @@ def _cmor_bandwidth(wavelet: str) -> float | None:
 
 
 def _unit_tone_gain(n: int, fs: float, freqs: np.ndarray, scales: np.ndarray, wavelet: str) -> np.ndarray:
+    """:func:`_tone_gain`, kept for the last four grids (a rotor and its healthy twin share one)."""
+    freqs, scales = np.asarray(freqs, dtype=float), np.asarray(scales, dtype=float)
+    return _tone_gain(int(n), float(fs), freqs.tobytes(), scales.tobytes(), wavelet)
+
+
+@lru_cache(maxsize=4)
+def _tone_gain(n: int, fs: float, freqs: bytes, scales: bytes, wavelet: str) -> np.ndarray:
     """Time-averaged modulus of the CWT of a unit cosine at each frequency over a record of n samples.
 
     For a complex Morlet of bandwidth B the matched response inside a long record is
@@ -515,6 +522,7 @@ def _unit_tone_gain(n: int, fs: float, freqs: np.ndarray, scales: np.ndarray, wa
     import pywt
     from scipy.special import erf
 
+    freqs, scales = np.frombuffer(freqs), np.frombuffer(scales)
     b = _cmor_bandwidth(wavelet)
     if b is None:
         t = np.arange(n) / fs
@@ -522,6 +530,7 @@ def _unit_tone_gain(n: int, fs: float, freqs: np.ndarray, scales: np.ndarray, wa
         for i, (f, s) in enumerate(zip(freqs, scales, strict=True)):
             unit, _ = pywt.cwt(np.cos(2 * np.pi * f * t), [s], wavelet, sampling_period=1.0 / fs, method="fft")
             gain[i] = np.abs(unit[0]).mean()
+        gain.flags.writeable = False
         return gain
     tau = np.arange(n, dtype=float)
     gain = np.empty(freqs.size)
@@ -532,6 +541,7 @@ def _unit_tone_gain(n: int, fs: float, freqs: np.ndarray, scales: np.ndarray, wa
         if s < 64:  # small scales: PyWavelets' sampled wavelet reads a little less than sqrt(s) / 2
             centre = _short_tone_centre(float(f), float(fs), float(s), wavelet, int(2 * np.ceil(8 * width) + 1))
         gain[i] = centre * inside
+    gain.flags.writeable = False
     return gain
 
 
@@ -598,9 +608,78 @@ def cwt_amplitude(x, fs: float, freqs, *, wavelet: str = "cmor1.5-1.0") -> np.nd
     if np.any(freqs <= 0) or np.any(freqs >= fs / 2):
         raise ValueError(f"wavelet frequencies must lie in (0, fs/2) = (0, {fs / 2:g}), got {freqs.min():g}"
                          f" to {freqs.max():g}")
-    scales = pywt.central_frequency(wavelet) * fs / freqs
-    coef, _ = pywt.cwt(x, scales, wavelet, sampling_period=1.0 / fs, method="fft")
-    return np.abs(coef) / _unit_tone_gain(x.size, fs, freqs, scales, wavelet)[:, None]
+    scales = _central_frequency(wavelet) * fs / freqs
+    modulus = _cwt_modulus(x, scales, wavelet)
+    if modulus is None:  # a wavelet too short at some scale for the batched form: PyWavelets itself
+        modulus = np.abs(pywt.cwt(x, scales, wavelet, sampling_period=1.0 / fs, method="fft")[0])
+    return modulus / _unit_tone_gain(x.size, fs, freqs, scales, wavelet)[:, None]
+
+
+@lru_cache(maxsize=16)
+def _central_frequency(wavelet: str) -> float:
+    """PyWavelets' central frequency of a wavelet [cycles per unit of its support], computed once per name."""
+    import pywt
+
+    return float(pywt.central_frequency(wavelet))
+
+
+@lru_cache(maxsize=16)
+def _integrated_wavelet(wavelet: str) -> tuple[np.ndarray, np.ndarray]:
+    """The integrated wavelet and its grid as ``pywt.cwt`` builds them (precision 12, conjugated if complex)."""
+    import pywt
+
+    w = pywt.DiscreteContinuousWavelet(wavelet)
+    int_psi, grid = pywt.integrate_wavelet(w, precision=12)
+    complex_cwt = bool(getattr(w, "complex_cwt", False))
+    int_psi = np.asarray(np.conj(int_psi) if complex_cwt else int_psi, dtype=complex if complex_cwt else float)
+    return int_psi, np.asarray(grid, dtype=float)
+
+
+def _cwt_modulus(x: np.ndarray, scales: np.ndarray, wavelet: str) -> np.ndarray | None:
+    """``abs(pywt.cwt(x, scales, wavelet, method="fft")[0])``, all scales in one batched FFT convolution.
+
+    The same sampled, integrated wavelet and the same differenced convolution as PyWavelets (equal to
+    rounding); only the part of each scaled wavelet that meets the record enters, and one FFT length
+    (scipy's fast length, not the next power of two) serves every scale. None when a scale's wavelet has
+    fewer than three samples (PyWavelets' own trimming then applies).
+    """
+    from scipy import fft as sf
+
+    kernels = _cwt_kernels(wavelet, np.asarray(scales, dtype=float).tobytes(), x.size)
+    if kernels is None:
+        return None
+    spectra, offsets = kernels
+    conv = sf.ifft(spectra * sf.fft(x, spectra.shape[1])[None, :], axis=1)
+    window = conv[np.arange(offsets.size)[:, None], offsets[:, None] + np.arange(x.size + 1)[None, :]]
+    return np.sqrt(np.asarray(scales, dtype=float))[:, None] * np.abs(np.diff(window, axis=1))
+
+
+@lru_cache(maxsize=2)
+def _cwt_kernels(wavelet: str, scales: bytes, n: int) -> tuple[np.ndarray, np.ndarray] | None:
+    """The FFTs of the scaled wavelets of :func:`_cwt_modulus` for records of ``n`` samples, and where each
+    one's output starts; None for a wavelet of fewer than three samples. Kept for the last two grids: a rotor
+    and its healthy twin are analysed on the same grid at the same rate."""
+    from scipy import fft as sf
+
+    int_psi, grid = _integrated_wavelet(wavelet)
+    step, span = grid[1] - grid[0], grid[-1] - grid[0]
+    segments, offsets = [], []
+    for scale in np.frombuffer(scales):
+        j = (np.arange(scale * span + 1) / (scale * step)).astype(int)
+        w = int_psi[j[j < int_psi.size]][::-1]
+        if w.size < 3:
+            return None
+        f = (w.size - 2) // 2  # the differenced full convolution is trimmed by floor((L - 2) / 2) at the start
+        lo, hi = max(0, f - n + 1), min(w.size, f + n + 1)  # the wavelet samples that reach outputs f .. f + n
+        segments.append(w[lo:hi])
+        offsets.append(f - lo)
+    size = sf.next_fast_len(n + max(s.size for s in segments) - 1)
+    kernels = np.zeros((len(segments), size), dtype=int_psi.dtype)
+    for row, seg in zip(kernels, segments, strict=True):
+        row[:seg.size] = seg
+    spectra = sf.fft(kernels, axis=1)
+    spectra.flags.writeable = False
+    return spectra, np.asarray(offsets)
 
 
 def wavelet_spectrum(x, fs: float, freqs, *, wavelet: str = "cmor1.5-1.0", trim: float = 0.1) -> np.ndarray:
@@ -654,9 +733,9 @@ def read_at(amplitude, freqs, targets) -> np.ndarray:
         :func:`cwt_amplitude`).
     freqs : array_like, shape (n_freqs,)
         The grid [Hz], geometric (``np.geomspace``).
-    targets : array_like, shape (m, n)
+    targets : array_like, shape (m, n) or (m, 1)
         The frequency to read at each sample [Hz] (a row per curve: an order times the
-        running speed, or a constant frequency).
+        running speed), or one per row for all samples (a constant frequency).
 
     Returns
     -------
@@ -668,7 +747,8 @@ def read_at(amplitude, freqs, targets) -> np.ndarray:
     ------
     ValueError
         If ``targets`` is not finite and positive, ``freqs`` is not an increasing geometric grid of at least two
-        positive frequencies, or ``amplitude`` has not one row per frequency.
+        positive frequencies, ``amplitude`` has not one row per frequency, or ``targets`` has neither one
+        column per sample nor one.
 
     Examples
     --------
@@ -685,11 +765,15 @@ def read_at(amplitude, freqs, targets) -> np.ndarray:
         raise ValueError("freqs must be an increasing geometric grid (np.geomspace) of at least two frequencies")
     if amp.ndim != 2 or amp.shape[0] != n_f:
         raise ValueError(f"amplitude must have one row per frequency ({n_f}), got shape {amp.shape}")
+    n = amp.shape[1]
+    if targets.ndim != 2 or targets.shape[1] not in (1, n):
+        raise ValueError(f"targets must have one column per sample ({n}) or a single column, got shape"
+                         f" {targets.shape}")
     pos = np.log(targets / freqs[0]) / np.log(freqs[-1] / freqs[0]) * (n_f - 1)
     i0 = np.clip(np.floor(pos).astype(int), 0, n_f - 2)
     w = np.clip(pos - i0, 0.0, 1.0)
-    cols = np.broadcast_to(np.arange(amp.shape[1])[None, :], i0.shape)
-    return (1 - w) * amp[i0, cols] + w * amp[i0 + 1, cols]
+    flat, at = np.ascontiguousarray(amp).ravel(), i0 * n + np.arange(n)[None, :]  # amp[i0, sample], flat
+    return (1 - w) * flat[at] + w * flat[at + n]
 
 
 def wavelet_order_spectrum(x, fs: float, rotation_hz, orders, *, wavelet: str = "cmor1.5-1.0", trim: float = 0.1,
