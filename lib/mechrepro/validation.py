@@ -3,6 +3,8 @@
 
 from __future__ import annotations
 
+import math
+
 import numpy as np
 
 __all__ = ["check_fields", "finite", "nonnegative", "positive", "scalar_or_array"]
@@ -37,6 +39,8 @@ def finite(name: str, value) -> np.ndarray:
     ...
     ValueError: length must be finite, got nan
     """
+    if isinstance(value, (float, int)) and math.isfinite(value):  # one valid number: no array reductions
+        return np.asarray(value, dtype=float)
     x = np.asarray(value, dtype=float)
     if not np.all(np.isfinite(x)):
         raise ValueError(f"{name} must be finite, got {value!r}")
@@ -72,6 +76,8 @@ def nonnegative(name: str, value) -> np.ndarray:
     ...
     ValueError: gap must be non-negative, got -1
     """
+    if isinstance(value, (float, int)) and math.isfinite(value) and value >= 0:  # one valid number
+        return np.asarray(value, dtype=float)
     x = finite(name, value)
     if np.any(x < 0):
         raise ValueError(f"{name} must be non-negative, got {value!r}")
@@ -107,6 +113,8 @@ def positive(name: str, value) -> np.ndarray:
     ...
     ValueError: mass must be positive and finite, got 0
     """
+    if isinstance(value, (float, int)) and math.isfinite(value) and value > 0:  # one valid number
+        return np.asarray(value, dtype=float)
     x = np.asarray(value, dtype=float)
     if not np.all(np.isfinite(x)) or np.any(x <= 0):
         raise ValueError(f"{name} must be positive and finite, got {value!r}")

@@ -617,12 +617,36 @@ def _valve_key(engine: Engine) -> tuple:
 
 @lru_cache(maxsize=256)
 def _areas(key, steps):
-    """Valve areas at the RK4 nodes for the valve-train fields ``key`` (cached)."""
-    engine = Engine(**dict(zip(_VALVE_FIELDS, key, strict=True)))
+    """Valve areas at the RK4 nodes for the valve-train fields ``key`` (cached): :func:`valve_areas`, with the
+    valves' own areas cached apart from the regulator in series (a calibration of the regulator moves only it)."""
+    fields = dict(zip(_VALVE_FIELDS, key, strict=True))
+    a_in, a_ex = _valve_only_areas(tuple(v for f, v in fields.items() if f not in _REGULATOR_FIELDS), steps)
+    if fields["regulator_diameter"] is not None:
+        a_in = np.asarray(series_area(a_in, math.pi * fields["regulator_diameter"] ** 2 / 4,
+                                      fields["regulator_rule"]), float)
+        a_in = np.atleast_1d(a_in)
+        a_in.flags.writeable = False
+    return a_in, a_ex
+
+
+_REGULATOR_FIELDS = ("regulator_diameter", "regulator_rule")
+
+
+@lru_cache(maxsize=256)
+def _valve_only_areas(key, steps):
+    """:func:`valve_areas` of the valves alone (no regulator) at the RK4 nodes, for the other valve-train fields."""
+    names = [f for f in _VALVE_FIELDS if f not in _REGULATOR_FIELDS]
+    engine = Engine(**dict(zip(names, key, strict=True)))
     a_in, a_ex = valve_areas(engine, np.linspace(0.0, 360.0, 2 * steps + 1))
     for a in (a_in, a_ex):
         a.flags.writeable = False
     return a_in, a_ex
+
+
+@lru_cache(maxsize=16)
+def _gas_constants(kappa: float, gas_constant: float) -> tuple[float, float]:
+    """The critical pressure ratio and the flow function just below 1 of a gas (cached: every run asks)."""
+    return critical_pressure_ratio(kappa), float(flow_function(0.999, kappa, gas_constant))
 
 
 _REVOLUTION = None
@@ -702,9 +726,8 @@ def simulate(engine: Engine, speed_rpm: float, p_supply: float, *, theta_supply:
     omega = 2 * math.pi * n_rpm / 60
     cv = e.gas_constant / (e.kappa - 1)
     cp = cv + e.gas_constant
-    bcrit = critical_pressure_ratio(e.kappa)
+    bcrit, lin = _gas_constants(e.kappa, e.gas_constant)
     choked = math.sqrt(e.kappa / e.gas_constant * (2 / (e.kappa + 1)) ** ((e.kappa + 1) / (e.kappa - 1)))
-    lin = float(flow_function(0.999, e.kappa, e.gas_constant))
     thw = float(theta_ambient if theta_wall is None else positive("theta_wall", theta_wall))
     # the wall area uses the flat-head cylinder of height L_C plus the swept part
     hc = e.clearance / (math.pi * e.bore ** 2 / 4)

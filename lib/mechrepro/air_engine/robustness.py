@@ -149,12 +149,12 @@ class RobustnessStudy:
         pts = [("central", centre, self.central)]
         frame = self.sweep.frame
         kept = [k for k in outs if k in frame]
-        for row in frame[names + kept].astype(object).itertuples(index=False, name=None):  # row by row, fast
+        for row in frame[names + kept].to_numpy(dtype=object).tolist():  # row by row, as Python objects
             pts.append(("sample", {n: _py(v) for n, v in zip(names, row[:len(names)], strict=True)},
                         dict(zip(kept, row[len(names):], strict=True))))
         settings = {(n, lab): v for n, lab, v in one_at_a_time(self.inputs)}
         kept = [k for k in outs if k in self.swings]
-        for row in self.swings[["input", "setting", *kept]].astype(object).itertuples(index=False, name=None):
+        for row in self.swings[["input", "setting", *kept]].to_numpy(dtype=object).tolist():
             kw = centre | {row[0]: settings[(row[0], row[1])]}
             pts.append((f"swing {row[0]} {row[1]}", kw, dict(zip(kept, row[2:], strict=True))))
         pts += [(f"pushed ({k})", centre | kw, o) for k, (kw, o) in self.pushed.items()]  # kw: what moved
