@@ -1,7 +1,7 @@
 """Time the notebooks and run the benchmarks (``make bench``): a table, and ``_build/bench.json``.
 
-    .venv/bin/python benchmarks/run.py [--only NAME ...] [--no-notebooks] [--no-benchmarks]
-                                       [--jobs 1] [--out _build/bench.json] [--strict]
+    .venv/bin/python benchmarks/run.py [--only NAME ...] [--papers PAPER ...] [--no-notebooks]
+                                       [--no-benchmarks] [--jobs 1] [--out _build/bench.json] [--strict]
 
 What is measured, all in this one run (a shared machine's speed changes by the minute, so a
 figure is best read as a ratio to a reference measured beside it):
@@ -238,6 +238,7 @@ def main(argv: list[str] | None = None) -> int:
         return _child(Path(argv[1]), Path(argv[2]))
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--only", nargs="+", metavar="NAME", help="only these benchmarks (rotor, toolpath, ...)")
+    ap.add_argument("--papers", nargs="+", metavar="PAPER", help="only these notebooks (slugs or numbers: 03 06)")
     ap.add_argument("--no-notebooks", action="store_true", help="do not time the notebooks")
     ap.add_argument("--no-benchmarks", action="store_true", help="only time the notebooks")
     ap.add_argument("--jobs", type=int, default=1, help="notebooks at once (default 1: timings do not compete)")
@@ -259,6 +260,12 @@ def main(argv: list[str] | None = None) -> int:
         report["reference"] = {"what": "trivial notebook through the runner, best of 2", "seconds": ref}
         print(f"reference: trivial notebook {ref:.2f} s", flush=True)
         papers = reproduce.list_papers(ROOT)
+        if args.papers:
+            chosen = [p for p in papers if any(p == a or p.split("-", 1)[0] == a for a in args.papers)]
+            unknown = [a for a in args.papers if not any(p == a or p.split("-", 1)[0] == a for p in papers)]
+            if unknown:
+                raise SystemExit(f"error: no notebook {', '.join(unknown)}; available: {', '.join(papers)}")
+            papers = chosen
         results = reproduce.run(ROOT, papers, ROOT / "_build" / "bench", {}, jobs=args.jobs, force=True, cache=False)
         for r in results:
             limit = LIMITS.get(r.paper, LIMIT)
