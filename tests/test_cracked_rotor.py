@@ -182,7 +182,7 @@ def _never(x, r):
     return {"never": False, "often": x > 0.2 or r == "b"}
 
 
-def test_check_with_search_searches_only_the_rows_that_no_point_reaches(tmp_path):
+def test_check_swept_searches_only_the_rows_that_no_point_reaches(tmp_path):
     from mechrepro.book.claims import Claims
     from mechrepro.book.evidence import Conventions
     from mechrepro.sweep import Choice
@@ -193,8 +193,8 @@ def test_check_with_search_searches_only_the_rows_that_no_point_reaches(tmp_path
                    "a.often,often holds,true,-,Fig. 1,,reconstruction,reproduce,f1,\n", encoding="utf-8")
     ins = (Uniform("x", 0.0, 1.0, "demo"), Choice("r", ("a", "b"), "demo", reading=True))
     res = cr.crossed_sweep(_never, ins, crossed=("r",), samples=8, processes=1)
-    claims, probe = (Claims("demo", csv, None, conventions=Conventions()) for _ in range(2))
-    cr.check_with_search(claims, probe, res, {"a.never": "never", "a.often": "often"})
+    claims = Claims("demo", csv, None, conventions=Conventions())
+    claims.check_swept(res, {"a.never": "never", "a.often": "often"}, in_process=("r",))  # as paper 03 does
     assert claims["a.never"].robustness.search is not None and claims["a.never"].status == "discrepancy"
     assert claims["a.often"].robustness.search is None and claims["a.often"].status == "reproduced"
     assert claims["a.often"].reading == "r = b" and claims["a.often"].share == 1.0  # every point, in one reading

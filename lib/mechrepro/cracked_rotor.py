@@ -55,7 +55,7 @@ from .validation import nonnegative, positive
 
 __all__ = ["BAND_CENTRES", "BETA_READINGS", "NORMALISATIONS", "ORDER_EDGES", "SIFTING", "WAVELET_GRID",
            "OpeningRecord", "RunUpSpectra",
-           "SMALL_CRACK_OUTPUTS", "SpectrumAnalysis", "bearing_nonlinearity_effect", "bearing_records", "check_with_search",
+           "SMALL_CRACK_OUTPUTS", "SpectrumAnalysis", "bearing_nonlinearity_effect", "bearing_records",
            "crack_angle_effect", "crack_angle_profile", "crack_detection", "crossed_sweep",
            "detection_cases", "detection_spectra", "detection_tracks", "longest_stretch_above", "opening_record",
            "order_tracks", "rate_records", "rig_covers_critical", "run_down_rate_effect", "run_down_record",
@@ -1611,49 +1611,6 @@ def track_summary(tracks: dict, *, window: tuple = (0.3, 0.8)) -> dict:
     i = np.flatnonzero(inside)[np.argmax(two[inside])]
     return {"super_peak": float(two[i] / one.max()), "super_omega": float(w[i]),
             "main_over_super": float(one[i] / two[i]), "mean_ratio": float(two.mean() / one.mean())}
-
-
-def check_with_search(claims, probe, result, outputs: dict, *, flip_points: int = 65, in_process: tuple = ()) -> None:
-    """``claims.check_swept(result, outputs)``, with the targeted searches of all rows that need one made together.
-
-    A row needs a search when, in its passage's reading, it holds at no point of the box and no point reaches it.
-    Which rows those are is learnt on ``probe`` (a second, unwritten :class:`~mechrepro.book.claims.Claims` of the
-    same paper, checked without searches); :func:`search_together` then searches for all of them at once, and
-    ``claims`` is checked with those records (the others with the box's).
-
-    Parameters
-    ----------
-    claims, probe : mechrepro.book.claims.Claims
-        The paper's claims, and an unchecked copy of them (``Claims.for_paper(..., write=False)``).
-    result : mechrepro.sweep.SweepResult
-        The sweep.
-    outputs : dict
-        Claim id -> the output of ``result`` that tests it (predicates; the goal is the printed outcome).
-    flip_points : int
-        As in :meth:`mechrepro.sweep.SweepResult.robustness`.
-    in_process : tuple of str
-        As in :func:`search_together`.
-
-    Raises
-    ------
-    mechrepro.book.claims.ClaimsError
-        As ``Claims.check`` does (for instance a row checked twice).
-    KeyError
-        For an output ``result`` does not have.
-
-    Examples
-    --------
-    >>> callable(check_with_search)  # the notebook of paper 03 checks its detection sweep with it
-    True
-    """
-    records = {out: result.robustness(out, flip_points=flip_points) for out in outputs.values()}
-    for cid, out in outputs.items():
-        probe.check(cid, result.central[out], robustness=records[out])
-    unreached = {cid: out for cid, out in outputs.items() if probe[cid].share == 0 and not probe[cid].reachable()}
-    goals = {out: probe[cid].published.strip().lower() == "true" for cid, out in unreached.items()}
-    found = search_together(result, goals, flip_points=flip_points, in_process=in_process) if goals else {}
-    for cid, out in outputs.items():
-        claims.check(cid, result.central[out], robustness=found.get(out) or records[out])
 
 
 def softest_rig_rate(inputs, **rig_options) -> float:

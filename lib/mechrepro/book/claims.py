@@ -1245,7 +1245,7 @@ class Claims:
         return cal
 
     def check_swept(self, result, outputs: Mapping[str, str], *, readings: Mapping | None = None,
-                    flip_points: int = 65, search: bool = True) -> None:
+                    flip_points: int = 65, search: bool = True, in_process: tuple = ()) -> None:
         """Check claims with a sweep: each claim's central value and its output's robustness record.
 
         Where a claim reproduces at no point of the box and its value lies beyond every point, the targeted
@@ -1264,6 +1264,9 @@ class Claims:
             Resolution of the threshold scan of each predicate.
         search : bool
             Run the targeted search where it is needed.
+        in_process : tuple of str
+            Inputs whose one-at-a-time swings the search evaluates in this process, where the function may
+            have cached the central runs (readings, thresholds; :func:`mechrepro.sweep.search_together`).
 
         Raises
         ------
@@ -1292,7 +1295,8 @@ class Claims:
                 processes = None
             except (pickle.PicklingError, AttributeError, TypeError):
                 processes = 1
-            found = search_together(result, goals, flip_points=flip_points, processes=processes)
+            found = search_together(result, goals, flip_points=flip_points, processes=processes,
+                                    in_process=tuple(in_process))
             for cid, out in outputs.items():
                 if out in found:
                     self[cid].robustness = found[out]
