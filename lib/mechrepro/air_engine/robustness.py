@@ -288,8 +288,11 @@ class RobustnessStudy:
             top = self.deciding(key, top=1).iloc[0] if key in self.swings else None
             swept = (f"{rob.range[0]:.4g} to {rob.range[1]:.4g}" if rob.range is not None
                      else f"holds in {100 * rob.fraction:.0f} % of {rob.samples}")
-            row = {"claim": c.id, "printed": c.published, "ours": _fmt(c.reproduced), "swept": swept,
-                   "status": c.status, "deciding input": None if top is None else top["input"],
+            unit = "" if c.unit in ("", "-") else f" {c.unit}"
+            row = {"quantity": f"{c.quantity} ({c.source.split(';')[0]})", "printed": f"{c.published}{unit}",
+                   "ours" + (" (fitted friction)" if c.rests_on else ""): _fmt(c.reproduced) + unit,
+                   "swept": swept + ("" if rob.range is None else unit),
+                   "verdict": EVIDENCE_SHORT[c.evidence][0], "deciding input": None if top is None else top["input"],
                    "its swing": None if top is None else f"{top['lowest']:.4g} to {top['highest']:.4g}"
                    + ("" if key == c.id else f" ({key})")}
             if self.witnesses:
