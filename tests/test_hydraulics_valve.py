@@ -12,7 +12,7 @@ import math
 import numpy as np
 import pytest
 from mechrepro import hydraulics as h
-from mechrepro.hydraulics.nonlinear import _valve_flows_scalar
+from mechrepro.hydraulics._kernels import valve_flows as _valve_flows_scalar
 
 P_S, P_T = 7e6, 0.0
 K_VP, K_VINP, U_N = 3e-7, 2.405e-9, 10.0

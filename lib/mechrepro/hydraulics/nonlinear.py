@@ -5,7 +5,8 @@ leakage (Eqs. 2-5), chamber continuity with the line volumes (Eqs. 6-7),
 Newton's law of the rod (Eq. 8) with viscous (plus optional smooth Coulomb)
 friction and the load cell ``F_e = K_S (x_p - x_L)`` (Eq. 9), with a
 controller ``G(s)`` and prefilter ``F(s)`` given as python-control systems,
-using ``scipy.integrate.solve_ivp`` (stiff methods). :class:`ForceStepScenario`
+using ``scipy.integrate.solve_ivp`` (stiff methods) on a right-hand side compiled with numba
+(:mod:`mechrepro.hydraulics._kernels`: the same arithmetic, the same results). :class:`ForceStepScenario`
 is the test of Fig. 8 (a force step, then a filtered load displacement);
 :func:`run_scenario`, :func:`scenario_metrics` and :func:`step_response_study`
 run and measure it.
@@ -133,13 +134,22 @@ class SimulationResult:
         return pd.DataFrame({"min": frame.min(), "max": frame.max(), "final": frame.iloc[-1]})
 
 
+@dataclass(frozen=True)
+class _Constant:
+    """A constant signal [its unit]."""
+
+    value: float
+
+    def __call__(self, t):
+        return self.value
+
+
 def _as_function(name, f, default=0.0) -> Callable[[float], float]:
     if f is None:
-        return lambda t: default
+        return _Constant(float(default))
     if callable(f):
         return f
-    value = float(finite(name, f))
-    return lambda t: value
+    return _Constant(float(finite(name, f)))
 
 
 def _ss_matrices(name, sys):
@@ -153,18 +163,36 @@ def _ss_matrices(name, sys):
     return (np.asarray(s.A, float), np.asarray(s.B, float).ravel(), np.asarray(s.C, float).ravel(), float(s.D[0, 0]))
 
 
-def _ssqrt(x: float) -> float:
-    return math.sqrt(x) if x >= 0 else -math.sqrt(-x)
+def _packed(block) -> np.ndarray:
+    """A state-space block ``(A, B, C, D)`` as one array for the kernels: the rows of ``A``, then ``B``, then ``C``."""
+    if block is None:
+        return np.zeros((2, 0))
+    A, B, C, _ = block
+    return np.ascontiguousarray(np.vstack([A.reshape(len(B), len(B)), B[None, :], C[None, :]]), dtype=float)
 
 
-def _valve_flows_scalar(u, pa, pb, p_s, p_t, k_vp, k_vinp, u_n):
-    """Scalar, check-free Eqs. (2)-(5) for the ODE right-hand side (same convention as ``valve_flows``)."""
-    opening = k_vp * abs(u) / u_n + k_vinp
-    if u >= 0:
-        return (opening * _ssqrt(p_s - pa) - k_vinp * _ssqrt(pa - p_t),
-                opening * _ssqrt(pb - p_t) - k_vinp * _ssqrt(p_s - pb))
-    return (-opening * _ssqrt(pa - p_t) + k_vinp * _ssqrt(p_s - pa),
-            -opening * _ssqrt(p_s - pb) + k_vinp * _ssqrt(pb - p_t))
+def _signal_row(f) -> list:
+    """``[kind, t0, amplitude, tau]`` of a signal for :func:`mechrepro.hydraulics._kernels.signal` (kind 3: any
+    other callable, evaluated in Python); a step of :mod:`mechrepro.signal.steps` only when its own scalar fast
+    path applies (finite Python or numpy floats), so the kernel's arithmetic is the same."""
+    if isinstance(f, _Constant):
+        return [0.0, 0.0, f.value, 0.0]
+    if isinstance(f, partial) and not f.args and f.func in (step_input, filtered_step_input):
+        kw = {"t0": 0.0, "amplitude": 1.0, **({"tau": 0.01} if f.func is filtered_step_input else {})}
+        if set(f.keywords) <= set(kw):
+            kw.update(f.keywords)
+            if all(type(v) in (float, int, np.float64) and math.isfinite(v) for v in kw.values()) and \
+                    kw.get("tau", 1.0) > 0:
+                return [1.0 if f.func is step_input else 2.0, float(kw["t0"]), float(kw["amplitude"]),
+                        float(kw.get("tau", 0.0))]
+    return [3.0, 0.0, 0.0, 0.0]
+
+
+def _kernels():
+    """The compiled right-hand side (:mod:`mechrepro.hydraulics._kernels`), numba loaded on first use."""
+    from . import _kernels
+
+    return _kernels
 
 
 def _initial_state(system, force0, x_l0, r0, ctrl, pre, u_max) -> np.ndarray:
@@ -321,49 +349,24 @@ def simulate(system: HydraulicSystem, t_end: float, *, t_start: float = 0.0, ref
 
     y0 = _initial_state(system, force0, float(x_l(t0)), float(f_ref(t0)), ctrl, pre, u_max)
 
-    def floor(pr, dpdt):
-        if dpdt >= 0.0 or pr >= p_min + p_band:
-            return dpdt
-        if pr <= p_min:
-            return 0.0
-        s = (pr - p_min) / p_band
-        return dpdt * s * s * (3.0 - 2.0 * s)
+    prm = np.array([p_s, p_t, beta, a, m, k_vp, k_vinp, u_n, w2, zw, k_s, f_v, f_c, v_c, v0, v_floor, p_min, p_band,
+                    u_max, float(bool(anti_windup)), 0.0 if ctrl is None else ctrl[3], 0.0 if pre is None else pre[3],
+                    float(ctrl is not None), float(pre is not None)])
+    mc, mf = _packed(ctrl), _packed(pre)
+    sig = np.array([_signal_row(f) for f in (f_ref, x_l, u_cmd)])
+    kern = _kernels()
+    python_signals = [f if row[0] == 3.0 else None for f, row in zip((f_ref, x_l, u_cmd), sig, strict=True)]
+    if ctrl is not None:
+        python_signals[2] = None
+    if any(f is not None for f in python_signals):
+        def rhs(t, y):  # the model compiled (_kernels.rhs), the signals it does not know evaluated here
+            given = np.array([0.0 if f is None else float(f(t)) for f in python_signals])
+            return kern.rhs(t, y, given, prm, mc, mf, sig)
+    else:
+        given0 = np.zeros(3)
 
-    def command(t, y, r, xl):
-        """Saturated U_C, unsaturated value and controller error at (t, y), given F_ref(t) and x_L(t)."""
-        if ctrl is None:
-            u = float(u_cmd(t))
-            return min(max(u, -u_max), u_max), u, 0.0
-        if pre is not None:
-            r = float(pre[2] @ y[6 + nc:] + pre[3] * r)
-        e = r - k_s * (y[4] - xl)
-        u = float(ctrl[2] @ y[6:6 + nc] + ctrl[3] * e)
-        return min(max(u, -u_max), u_max), u, e
-
-    def rhs(t, y):
-        u_sp, du, pa, pb, x, v = y[0], y[1], y[2], y[3], y[4], y[5]
-        dy = np.empty_like(y)
-        r, xl = float(f_ref(t)), float(x_l(t))  # each input once per call
-        uc, u_raw, e = command(t, y, r, xl)
-        dy[0] = du
-        dy[1] = w2 * (uc - u_sp) - zw * du
-        q_a, q_b = _valve_flows_scalar(u_sp, pa, pb, p_s, p_t, k_vp, k_vinp, u_n)
-        va = max(v0 + a * x, v_floor)
-        vb = max(v0 - a * x, v_floor)
-        dy[2] = floor(pa, beta / va * (q_a - a * v))
-        dy[3] = floor(pb, beta / vb * (a * v - q_b))
-        f_e = k_s * (x - xl)
-        f_fr = f_v * v + (f_c * math.tanh(v / v_c) if f_c > 0 else 0.0)
-        dy[4] = v
-        dy[5] = (a * (pa - pb) - f_fr - f_e) / m
-        if ctrl is not None:
-            dxc = ctrl[0] @ y[6:6 + nc] + ctrl[1] * e
-            if anti_windup and abs(u_raw) > u_max and u_raw * e > 0:
-                dxc = np.zeros(nc)
-            dy[6:6 + nc] = dxc
-        if pre is not None:
-            dy[6 + nc:] = pre[0] @ y[6 + nc:] + pre[1] * r
-        return dy
+        def rhs(t, y):
+            return kern.rhs(t, y, given0, prm, mc, mf, sig)
 
     if atol is None:
         atol = np.concatenate([[1e-7, 1e-4, 1e-2, 1e-2, 1e-11, 1e-9], np.full(nc + nf, 1e-9)])
@@ -376,7 +379,8 @@ def simulate(system: HydraulicSystem, t_end: float, *, t_start: float = 0.0, ref
     Y, t = sol.y, sol.t
     xl = np.array([float(x_l(ti)) for ti in t])
     fref = np.array([float(f_ref(ti)) for ti in t])
-    uc = np.array([command(ti, Y[:, i], fref[i], xl[i])[0] for i, ti in enumerate(t)])
+    u_open = np.zeros(t.size) if ctrl is not None else np.array([float(u_cmd(ti)) for ti in t])
+    uc = kern.commands(np.ascontiguousarray(Y, dtype=float), fref, xl, u_open, prm, mc, mf)
     return SimulationResult(t=t, F_e=k_s * (Y[4] - xl), F_H=a * (Y[2] - Y[3]), p_A=Y[2].copy(), p_B=Y[3].copy(),
                             U_C=uc, U_sp=Y[0].copy(), x_p=Y[4].copy(), v_p=Y[5].copy(), x_L=xl, F_ref=fref,
                             states=Y, nfev=int(sol.nfev), success=bool(sol.success), message=str(sol.message))
@@ -662,6 +666,21 @@ def _step_simulation(system, scenario, t_end, controller, prefilter, dt, x0) -> 
     return _STEP_RUNS[key]
 
 
+_TUBES: dict = {}  # unit-step responses of the tracking limits on the times of a study, by their exact inputs
+
+
+def _unit_step(sys, t) -> np.ndarray:
+    """The unit-step response of ``sys`` at the times ``t`` [s] (``control.forced_response``), once per distinct
+    system and time grid in this process: every point of a sweep measures against the same tube."""
+    key = (_lti_key(sys), t.size, t.tobytes())
+    if key not in _TUBES:
+        if len(_TUBES) >= 8:
+            _TUBES.pop(next(iter(_TUBES)))
+        _TUBES[key] = np.asarray(control.forced_response(sys, t, np.ones_like(t)).outputs).ravel()
+        _TUBES[key].flags.writeable = False
+    return _TUBES[key]
+
+
 def step_response_study(system: HydraulicSystem, scenario: ForceStepScenario, *, controller, prefilter=None,
                         overshoot_max: float, settling_range: tuple, f_v: float | None = None,
                         k_s: float | None = None, f_c: float | None = None, window: float = 0.6,
@@ -775,8 +794,7 @@ def step_response_study(system: HydraulicSystem, scenario: ForceStepScenario, *,
     if tube is not None:
         after = res.t >= scenario.step_time
         t_rel, y = res.t[after] - scenario.step_time, res.F_e[after] / scenario.step_force
-        upper, lower = (np.asarray(control.forced_response(b, t_rel, np.ones_like(t_rel)).outputs).ravel()
-                        for b in tube)
+        upper, lower = (_unit_step(b, t_rel) for b in tube)
         out["tube_excess"] = 100.0 * float(max(np.max(y - upper), np.max(lower - y)))
         if reading == "tube":
             out["misses_specs"] = bool(out["tube_excess"] > tol)
