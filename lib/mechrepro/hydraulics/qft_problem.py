@@ -738,6 +738,22 @@ def _polynomial(sys) -> tuple[np.ndarray, np.ndarray]:
     return num, den
 
 
+def _trimmed(p) -> np.ndarray:
+    """The coefficients without leading zeros (``[0]`` if all are zero), as ``np.poly1d`` keeps them."""
+    p = np.atleast_1d(np.asarray(p, float))
+    p = p[np.argmax(p != 0):] if np.any(p != 0) else p[:0]
+    return p if p.size else np.zeros(1)
+
+
+def _polyadd(a, b) -> np.ndarray:
+    """``np.polyadd`` of two coefficient arrays (descending powers): the shorter padded with leading zeros."""
+    if a.size < b.size:
+        a = np.concatenate([np.zeros(b.size - a.size), a])
+    elif b.size < a.size:
+        b = np.concatenate([np.zeros(a.size - b.size), b])
+    return a + b
+
+
 def design_margins(system: HydraulicSystem, uncertainty: Mapping[str, tuple], specs: QFTSpecs, *, controller,
                    prefilter=None, stiffness: str = "line", k_c_max: float | None = None, k_s: float | None = None,
                    tolerance: float = 0.0) -> dict:
@@ -834,9 +850,14 @@ def design_margins(system: HydraulicSystem, uncertainty: Mapping[str, tuple], sp
     num_g, den_g = _polynomial(controller)
     num_f, den_f = _polynomial(prefilter) if prefilter is not None else (np.ones(1), np.ones(1))
 
-    def at(poly, w):  # rows of polynomials (descending powers) at j w
+    def at(poly, w):  # rows of polynomials (descending powers) at j w: np.polyval's Horner steps, all rows at once
         jw = 1j * np.asarray(w, float)
-        return np.stack([np.polyval(c, jw) for c in poly], axis=0) if poly.ndim == 2 else np.polyval(poly, jw)
+        if poly.ndim != 2:
+            return np.polyval(poly, jw)
+        y = np.zeros((poly.shape[0], jw.size), complex)
+        for k in range(poly.shape[1]):
+            y = y * jw + poly[:, k:k + 1]
+        return y
 
     def loop(w):
         return c0[:, None] / at(den, w) * (at(num_g, w) / at(den_g, w))[None, :]
@@ -857,7 +878,10 @@ def design_margins(system: HydraulicSystem, uncertainty: Mapping[str, tuple], sp
     out = {"stability": float(np.max(db(t) - 20.0 * np.log10(specs.delta1))), "sensitivity": float(np.max(sens)),
            "tracking": float(np.max(np.maximum(db(ft) - up[None, :], low[None, :] - db(ft))))}
     # closed-loop characteristic polynomials den_G D + num_G c0, all plants at once (companion matrices)
-    char = np.array([np.polyadd(np.polymul(den_g, d), np.polymul(num_g, [c])) for d, c in zip(den, c0, strict=True)])
+    # np.polyadd(np.polymul(den_g, d), np.polymul(num_g, [c])) without np.poly1d: its leading zeros trimmed here
+    ng, dg = _trimmed(num_g), _trimmed(den_g)
+    char = np.array([_polyadd(np.convolve(dg, d if d[0] != 0 else _trimmed(d)), np.convolve(ng, [c if c != 0 else 0.0]))
+                     for d, c in zip(den, c0, strict=True)])
     char = char / char[:, :1]
     n = char.shape[1] - 1
     companion = np.zeros((len(char), n, n))
