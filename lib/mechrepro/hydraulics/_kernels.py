@@ -135,12 +135,14 @@ def rhs(t, y, given, prm, mc, mf, sig):
     dy[5] = (a * (pa - pb) - f_fr - f_e) / m
     nc, nf = mc.shape[1], mf.shape[1]
     if prm[22] != 0.0:
-        dxc = _matvec(mc[:nc], y, 6) + mc[nc] * e
-        if prm[19] != 0.0 and abs(u_raw) > prm[18] and u_raw * e > 0:
-            dxc[:] = 0.0
-        dy[6:6 + nc] = dxc
+        frozen = prm[19] != 0.0 and abs(u_raw) > prm[18] and u_raw * e > 0
+        ax = _matvec(mc[:nc], y, 6)
+        for i in range(nc):
+            dy[6 + i] = 0.0 if frozen else ax[i] + mc[nc, i] * e
     if prm[23] != 0.0:
-        dy[6 + nc:] = _matvec(mf[:nf], y, 6 + nc) + mf[nf] * r
+        ax = _matvec(mf[:nf], y, 6 + nc)
+        for i in range(nf):
+            dy[6 + nc + i] = ax[i] + mf[nf, i] * r
     return dy
 
 
