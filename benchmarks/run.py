@@ -1,7 +1,9 @@
 """Time the notebooks and run the benchmarks (``make bench``): a table, and ``_build/bench.json``.
 
-    .venv/bin/python benchmarks/run.py [--only NAME ...] [--no-notebooks] [--no-benchmarks]
-                                       [--jobs 1] [--out _build/bench.json] [--strict]
+    .venv/bin/python benchmarks/run.py [--only NAME ...] [--papers PAPER ...] [--no-notebooks]
+                                       [--no-benchmarks] [--jobs 1] [--out _build/bench.json] [--strict]
+
+(``make bench ARGS="--papers 01 --no-benchmarks"``: paper 01 alone against the reference.)
 
 What is measured, all in this one run (a shared machine's speed changes by the minute, so a
 figure is best read as a ratio to a reference measured beside it):
@@ -238,6 +240,7 @@ def main(argv: list[str] | None = None) -> int:
         return _child(Path(argv[1]), Path(argv[2]))
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--only", nargs="+", metavar="NAME", help="only these benchmarks (rotor, toolpath, ...)")
+    ap.add_argument("--papers", nargs="+", metavar="PAPER", help="only these notebooks (slugs or numbers: 01 ...)")
     ap.add_argument("--no-notebooks", action="store_true", help="do not time the notebooks")
     ap.add_argument("--no-benchmarks", action="store_true", help="only time the notebooks")
     ap.add_argument("--jobs", type=int, default=1, help="notebooks at once (default 1: timings do not compete)")
@@ -248,6 +251,15 @@ def main(argv: list[str] | None = None) -> int:
 
     from mechrepro.book import reproduce
 
+    papers = reproduce.list_papers(ROOT)
+    if args.papers:
+        def named(p, q):
+            return p == q or p.split("-", 1)[0] == q.zfill(2)
+
+        unknown = [q for q in args.papers if not any(named(p, q) for p in papers)]
+        if unknown:
+            raise SystemExit(f"error: no notebook {', '.join(unknown)}; available: {', '.join(papers)}")
+        papers = [p for p in papers if any(named(p, q) for q in args.papers)]
     report = {"created": dt.datetime.now(dt.UTC).isoformat(timespec="seconds"),
               "machine": {"cores": _cores(), "load_before": os.getloadavg()[0], "python": platform.python_version(),
                           "platform": platform.platform(), "commit": _commit(),
@@ -258,7 +270,6 @@ def main(argv: list[str] | None = None) -> int:
         ref = reference_seconds()
         report["reference"] = {"what": "trivial notebook through the runner, best of 2", "seconds": ref}
         print(f"reference: trivial notebook {ref:.2f} s", flush=True)
-        papers = reproduce.list_papers(ROOT)
         results = reproduce.run(ROOT, papers, ROOT / "_build" / "bench", {}, jobs=args.jobs, force=True, cache=False)
         for r in results:
             limit = LIMITS.get(r.paper, LIMIT)
