@@ -29,6 +29,7 @@ Eqs. (29)-(37), Table 2, Fig. 7.
 from __future__ import annotations
 
 from collections.abc import Mapping
+from concurrent.futures import ProcessPoolExecutor
 from dataclasses import dataclass
 
 import control
@@ -274,13 +275,16 @@ def force_control_designs(hoses: HydraulicSystem, pipes: HydraulicSystem, uncert
         qft.Spec("stability", qft.BandedWeight(specs.delta1, high_frequency_limit, band1)),
         qft.Spec("sensitivity", specs.delta2, band=band2),
         qft.Spec("tracking", (specs.upper, specs.lower), band=band1)))
-    # the solution's own verification without margins: the checks below are the ones reported
-    solution = qft.solve(problem, structure, n_omega=n_omega, gain_range=(1e-6, 1e4), seed=seed, restarts=0,
-                         popsize=int(positive("popsize", popsize)), verify_options={"margins": False})
     options = specs.verify_options(dense=dense, t=np.linspace(0, 1.5, 751) if t is None else t)
-    checks = {"hoses, our G and F": qft.verify(templates["hoses"].plants_tf, solution.design.G, solution.prefilter.F,
-                                               **options),
-              "pipes, Eqs. (36)-(37)": qft.verify(templates["pipes"].plants_tf, *pipe_design, **options)}
+    # the pipe design's check does not depend on the hose design: a second process runs it meanwhile
+    with ProcessPoolExecutor(max_workers=1) as pool:
+        pipe_check = pool.submit(qft.verify, templates["pipes"].plants_tf, *pipe_design, **options)
+        # the solution's own verification without margins: the checks below are the ones reported
+        solution = qft.solve(problem, structure, n_omega=n_omega, gain_range=(1e-6, 1e4), seed=seed, restarts=0,
+                             popsize=int(positive("popsize", popsize)), verify_options={"margins": False})
+        checks = {"hoses, our G and F": qft.verify(templates["hoses"].plants_tf, solution.design.G,
+                                                   solution.prefilter.F, **options),
+                  "pipes, Eqs. (36)-(37)": pipe_check.result()}
     return ForceControlDesigns(templates=templates, bounds=bounds, solution=solution, checks=checks)
 
 
