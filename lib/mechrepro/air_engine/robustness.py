@@ -21,6 +21,7 @@ from dataclasses import dataclass, field, replace
 import numpy as np
 import pandas as pd
 
+from ..book.evidence import EVIDENCE_SHORT
 from ..sweep import Choice, Uniform, moved_inputs, one_at_a_time, pushed_points
 from .paper import PaperTables, Reconstruction, _split, claim_outputs
 
