@@ -712,8 +712,8 @@ def bottom_line(records: list[dict], conclusions: list[dict] | None = None) -> l
             continue
         seen.add(cal["name"])
         where = "in none of the samples" if cal["share"] == 0 else f"in only {share_text(cal['share'])} of the samples"
-        sure += (f"; the fitted {cal['quantity']} is plausible {where}, so the rows computed on it must also hold "
-                 "with it held inside its range")
+        sure += (f"; the fitted {cal['quantity']} is plausible {where}, so each row computed with it counts as "
+                 "reproduced only if it also holds with that constant kept inside its plausible range")
     if ev["unavailable"]:
         noun = "claim cannot" if ev["unavailable"] == 1 else "claims cannot"
         sure += f"; {ev['unavailable']} {noun} be checked (their inputs are not published)"
