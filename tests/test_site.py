@@ -152,6 +152,10 @@ def test_page_works_offline(server, browser, page_path, width):
         let box = t.parentElement; const scrolls = e => ['auto', 'scroll'].includes(getComputedStyle(e).overflowX);
         for (let e = t; e && e.tagName !== 'ARTICLE'; e = e.parentElement) { if (scrolls(e)) return false; }
         return t.getBoundingClientRect().width > box.getBoundingClientRect().width + 1; }).length""")
+    # every image is shown with its own aspect ratio (an inline height must not stretch it)
+    stretched = page.evaluate("""() => Array.from(document.querySelectorAll('article img')).filter(i => {
+        const r = i.getBoundingClientRect(); if (!i.naturalWidth || !r.width || !r.height) return false;
+        return Math.abs((r.width / r.height) / (i.naturalWidth / i.naturalHeight) - 1) > 0.02; }).length""")
     # the scoreboard's table fits its box at 1280 px without scrolling (every column seen at once)
     scoreboard_cut = page.evaluate("""() => { const t = document.querySelector('table.mr-scoreboard-table');
         if (!t || window.innerWidth < 1000) return 0;
@@ -184,6 +188,7 @@ def test_page_works_offline(server, browser, page_path, width):
     assert cut_findings == 0, f"{page_path} at {px} px: {cut_findings} finding lines are cut"
     assert overlapping == 0, f"{page_path} at {px} px: {overlapping} claims-table cells spill into the next"
     assert unfit_tables == 0, f"{page_path} at {px} px: {unfit_tables} tables neither fit nor scroll in their box"
+    assert stretched == 0, f"{page_path} at {px} px: {stretched} images shown out of their aspect ratio"
     assert scoreboard_cut <= 1, f"{page_path} at {px} px: the scoreboard table is {scoreboard_cut} px wider than its box"
     hit = E_NOTATION.search(prose + "\n" + cells)
     assert hit is None, f"{page_path}: a number in E notation beside powers of ten: {hit and hit.group(0)!r}"

@@ -290,16 +290,20 @@ class RobustnessStudy:
             swept = (f"{rob.range[0]:.4g} to {rob.range[1]:.4g}" if rob.range is not None
                      else f"holds in {100 * rob.fraction:.0f} % of {rob.samples}")
             unit = "" if c.unit in ("", "-") else f" {c.unit}"
+            if c.calibration is not None:  # matched by the fit: the finding is the fitted constant
+                ours, swept = "matched by the fit", "the fit: see the calibration above"
+            else:
+                ours = _fmt(c.reproduced) + unit + (" (fitted friction)" if c.rests_on else "")
+                swept += "" if rob.range is None else unit
             row = {"quantity": f"{c.quantity} ({c.source.split(';')[0]})", "printed": f"{c.published}{unit}",
-                   "ours" + (" (fitted friction)" if c.rests_on else ""): _fmt(c.reproduced) + unit,
-                   "swept": swept + ("" if rob.range is None else unit),
+                   "ours": ours, "swept": swept,
                    "verdict": EVIDENCE_SHORT[c.evidence][0], "deciding input": None if top is None else top["input"],
                    "its swing": None if top is None else f"{top['lowest']:.4g} to {top['highest']:.4g}"
                    + ("" if key == c.id else f" ({key})")}
             if self.witnesses:
                 row["witness"] = self.witness_text(c.id)
             rows.append(row)
-        return pd.DataFrame(rows)
+        return pd.DataFrame(rows).fillna("–")  # a row without a witness or a deciding input: a dash, not nan
 
     def moved(self, kwargs: Mapping, top: int = 3) -> list[tuple[str, object]]:
         """The inputs of a point farthest from their central values (:func:`mechrepro.sweep.moved_inputs`).

@@ -28,6 +28,11 @@ __all__ = ["dedupe_scripts", "link_terms", "setup", "times_ten_in_prose"]
 GLOSSARY_DOC = "book/glossary"
 
 
+#: terms that are also plain words: where they are not the term (an exhaust passage, shares of a gain)
+_NOT_BEFORE = {"passage": r"(?<!exhaust )(?<!intake )(?<!flow )(?<!air )"}
+_ONLY_AFTER = {"share": r"(?= of (?:the|its|a) (?:plausible )?box| of the samples)"}
+
+
 def link_terms(app, doctree, docname) -> None:
     """Link the first use of each glossary term on a page to its definition (the definition as its title).
 
@@ -59,8 +64,8 @@ def link_terms(app, doctree, docname) -> None:
     skip = (nodes.literal, nodes.literal_block, nodes.raw, nodes.math, nodes.math_block, nodes.comment,
             nodes.FixedTextElement, nodes.reference, nodes.title, nodes.term, nodes.caption)
     todo = sorted(GLOSSARY, key=len, reverse=True)  # "robust disagreement" before shorter terms
-    patterns = {t: re.compile(rf"(?<![\w-]){re.escape(t)}s?(?![\w-])", 0 if t.isupper() else re.IGNORECASE)
-                for t in todo}
+    patterns = {t: re.compile(rf"(?<![\w-]){_NOT_BEFORE.get(t, '')}{re.escape(t)}s?(?![\w-]){_ONLY_AFTER.get(t, '')}",
+                              0 if t.isupper() else re.IGNORECASE) for t in todo}
     for text in list(doctree.findall(nodes.Text)):
         if not todo:
             break
