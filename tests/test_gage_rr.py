@@ -5,7 +5,7 @@ import pandas as pd
 import pytest
 from conftest import assert_printed, load_reference
 from mechrepro import gage_rr
-from scipy import integrate, stats
+from scipy import integrate, special, stats
 
 
 def assert_anova_rows(table, rows, names):
@@ -224,7 +224,7 @@ def test_crossed_validation_messages(montgomery_crossed):
 
 def range_constants(n):
     """d2 and d3 of the range of n standard normal values, by numerical integration."""
-    cdf = stats.norm.cdf
+    cdf = special.ndtr  # the standard normal CDF (what stats.norm.cdf evaluates), without its per-call overhead
     d2 = integrate.quad(lambda x: 1 - cdf(x) ** n - (1 - cdf(x)) ** n, -np.inf, np.inf)[0]
     # E[R^2] = 2 * int int_{x<y} [1 - F(y)^n - (1-F(x))^n + (F(y)-F(x))^n] dx dy
     er2 = 2 * integrate.dblquad(lambda x, y: 1 - cdf(y) ** n - (1 - cdf(x)) ** n + (cdf(y) - cdf(x)) ** n,
