@@ -126,11 +126,19 @@ def test_bound_violation_does_not_depend_on_the_phase_grid():
 def edge_max(f, r, n=721, levels=3):
     """max over θ of |f(r e^{jθ})| for each row of a batch (f maps (rows, n) Δ values to closed loops), zooming
     in on each row's largest sample (the peak can be narrow when the disk nearly covers a pole)."""
-    th = np.linspace(0, 2 * np.pi, n)[None, :]
+    th = np.linspace(0, 2 * np.pi, n)
     r = np.asarray(r, float)[..., None]
-    val = np.abs(f(r * np.exp(1j * th)))
-    best = val.max(axis=1)
-    centre = th[0, val.argmax(axis=1)][:, None]
+    if not np.any(r):  # disks of radius 0: every sample of the edge is the centre's value, f(0)
+        return np.abs(f(np.zeros_like(r, complex)))[:, 0]
+    rows = np.arange(r.shape[0])
+    best, centre = np.full(r.shape[0], -np.inf), np.zeros(r.shape[0])
+    for a in range(0, n, 40):  # all n samples, 40 at a time (arrays that stay in the CPU cache): same max, argmax
+        val = np.abs(f(r * np.exp(1j * th[None, a:a + 40])))
+        i = val.argmax(axis=1)
+        v = val[rows, i]
+        better = (v > best) | (np.isnan(v) & ~np.isnan(best))  # the first largest sample, a NaN first (as argmax)
+        best, centre = np.where(better, v, best), np.where(better, th[a + i], centre)
+    centre = centre[:, None]
     h = 2 * np.pi / (n - 1)
     for _ in range(levels):
         tz = centre + np.linspace(-2 * h, 2 * h, 41)[None, :]
