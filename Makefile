@@ -8,6 +8,7 @@ ARGS   ?=
 BUILD  := _build
 LAB_ARGS ?=
 STRICT ?=
+TEST_JOBS ?= $(shell nproc 2>/dev/null || echo 2)
 
 CHROMIUM := /usr/bin/chromium
 # JupyterLab refuses to start as root ("Running as root is not recommended"): say --allow-root only then
@@ -51,10 +52,12 @@ book: $(STAMP)
 
 # unit tests, the reproduction test (executes every notebook), the book build (warnings as errors),
 # then the built site in headless Chromium (offline; screenshots in _build/screenshots)
+# Both pytest runs use every core (pytest-xdist): the reproduction's tests stay on one worker (they share one
+# execution of the notebooks, which runs them side by side), the unit tests run beside it; TEST_JOBS=0 runs serially
 test: $(STAMP) chromium
-	$(PY) -m pytest
+	$(PY) -m pytest -n $(TEST_JOBS) --dist loadgroup
 	$(PY) -m mechrepro.book
-	$(PY) -m pytest -m browser tests/test_site.py
+	$(PY) -m pytest -n $(TEST_JOBS) -m browser tests/test_site.py
 
 # Debian's Chromium for the browser test: installed when root (as in CI); otherwise the test is skipped, saying why
 chromium:
