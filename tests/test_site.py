@@ -55,6 +55,11 @@ FILE_NAME = re.compile(r"^[\w./-]+\.(?:png|svg|jpe?g|gif)$|^_images/")
 
 pytestmark = pytest.mark.browser
 
+try:
+    from playwright.sync_api import TimeoutError as PlaywrightTimeout
+except ImportError:  # pragma: no cover - playwright is in environment.txt
+    PlaywrightTimeout = TimeoutError
+
 
 class _QuietHandler(http.server.SimpleHTTPRequestHandler):
     def log_message(self, *args):
@@ -114,6 +119,11 @@ def test_page_works_offline(server, browser, page_path, width):
     assert response is not None and response.ok, f"{page_path}: HTTP {response and response.status}"
     # MathJax 3: wait until it has typeset the page (if the page loads it)
     page.evaluate("() => window.MathJax && MathJax.startup ? MathJax.startup.promise.then(() => true) : true")
+    try:  # on a loaded machine (tests on every core) the typesetting can outlast the promise: wait for it, then check
+        page.wait_for_function("() => Array.from(document.querySelectorAll('.math'))"
+                               ".every(e => e.querySelector('mjx-container') !== null)", timeout=60_000)
+    except PlaywrightTimeout:
+        pass  # the assertion below names what was not typeset
     images = page.evaluate(
         "() => Array.from(document.images).map(i => [i.currentSrc || i.src, i.complete && i.naturalWidth > 0])")
     broken = [src for src, ok in images if not ok]
