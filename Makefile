@@ -52,10 +52,11 @@ book: $(STAMP)
 
 # unit tests, the reproduction test (executes every notebook), the book build (warnings as errors),
 # then the built site in headless Chromium (offline; screenshots in _build/screenshots)
-# Both pytest runs use every core (pytest-xdist): the reproduction's tests stay on one worker (they share one
-# execution of the notebooks, which runs them side by side), the unit tests run beside it; TEST_JOBS=0 runs serially
+# Both pytest runs use every core (pytest-xdist). --dist loadfile keeps each test file on one worker: the
+# reproduction's tests share one execution of the notebooks (which runs them side by side), the unit tests run
+# beside it, and a module's fixtures are computed once. TEST_JOBS=0 runs serially.
 test: $(STAMP) chromium
-	$(PY) -m pytest -n $(TEST_JOBS) --dist loadgroup
+	$(PY) -m pytest -n $(TEST_JOBS) --dist loadfile
 	$(PY) -m mechrepro.book
 	$(PY) -m pytest -n $(TEST_JOBS) -m browser tests/test_site.py
 

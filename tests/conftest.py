@@ -54,11 +54,3 @@ def pytest_runtest_setup(item):
         pytest.skip(f"{CHROMIUM} is missing and installing it needs root: run `sudo apt-get install chromium` "
                     "once to run the browser test (CI runs as root and installs it)")
 
-
-def pytest_collection_modifyitems(config, items):
-    """Under pytest-xdist (``make test`` runs ``-n <cores> --dist loadgroup``), every test that uses the
-    reproduction's session fixture ``executed`` runs on one worker, so the notebooks execute once per session as
-    without xdist (the fixture itself runs them in parallel over the cores)."""
-    for item in items:
-        if "executed" in getattr(item, "fixturenames", ()):
-            item.add_marker(pytest.mark.xdist_group("notebooks"))
