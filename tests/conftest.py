@@ -53,4 +53,3 @@ def pytest_runtest_setup(item):
     if os.geteuid() != 0 and not os.environ.get("MECHREPRO_REQUIRE_BROWSER"):
         pytest.skip(f"{CHROMIUM} is missing and installing it needs root: run `sudo apt-get install chromium` "
                     "once to run the browser test (CI runs as root and installs it)")
-
