@@ -127,6 +127,10 @@ _E_NUMBER = re.compile(r"(?<![\w.])(-?\d+(?:\.\d+)?)[eE]([+-]?)0*(\d+)(?![\w]|\.
 _SUBSCRIPT = re.compile(r"(?<![\w.])([A-Za-z])_(\{[^{}]+\}|[A-Za-z0-9]+)(?:\^(-?\d+))?(?![\w])")
 
 
+#: a number to a power (2^4, 2^(4-1)): the power as a superscript
+_POWER = re.compile(r"(?<![\w.])(\d+)\^\(?([-\d]+)\)?")
+
+
 def symbols_html(text: str) -> str:
     """``text`` HTML-escaped, with the ASCII symbols of the notes typeset: ``K_Hn`` as K<sub>Hn</sub>.
 
@@ -147,12 +151,14 @@ def symbols_html(text: str) -> str:
     --------
     >>> symbols_html("K_H = K_Hn; -K_c0 K_eq/A_u^2 < 1, not peak_power")
     'K<sub>H</sub> = K<sub>Hn</sub>; -K<sub>c0</sub> K<sub>eq</sub>/A<sub>u</sub><sup>2</sup> &lt; 1, not peak_power'
+    >>> symbols_html("a 2^4 cube, a 2^(4-1) fraction")
+    'a 2<sup>4</sup> cube, a 2<sup>4-1</sup> fraction'
     """
     def sub(m: re.Match) -> str:
         power = f"<sup>{m.group(3)}</sup>" if m.group(3) else ""
         return f"{m.group(1)}<sub>{m.group(2).strip('{}')}</sub>{power}"
 
-    return _SUBSCRIPT.sub(sub, html.escape(text))
+    return _POWER.sub(r"\1<sup>\2</sup>", _SUBSCRIPT.sub(sub, html.escape(text)))
 
 
 def times_ten(text: str) -> str:

@@ -219,7 +219,8 @@ def headline_markdown(reports: dict[str, list[dict]]) -> str:
             "value that the paper's own inputs cannot give); "
             f"**{_count(t['disagreement'], 'robust disagreement')}** of our reconstruction (where a paper leaves "
             "inputs out, our model misses the printed value everywhere in their plausible box); "
-            f"**{t['inconclusive']} inconclusive** (reproduced in some, but less than half, of the plausible box). "
+            f"**{t['inconclusive']} inconclusive** (less than half of the plausible box reproduces the printed value, "
+            "but some point reaches it). "
             f"{t['unavailable']} cannot be checked because their inputs (mostly measured series shown only in "
             "figures) are not published")
     if t["FAILED"]:
@@ -988,7 +989,7 @@ def finish_pages(html_dir: Path) -> int:
         if footer is not None and not soup.select_one("p.mr-archive-line"):
             p = soup.new_tag("p", attrs={"class": "mr-archive-line"})
             link = soup.new_tag("a", href=href, attrs={"class": "mr-archive"})
-            link.string = "Download the sources (notebooks, library, data, pins) to rerun any paper offline"
+            link.string = "Download the sources (notebooks, library, data, tests, pins) to rerun any paper"
             p.append(link)
             footer.append(p)
         page.write_text(str(soup), encoding="utf-8")
