@@ -625,7 +625,7 @@ def _conclusion_phrase(recs: list[dict]) -> str:
     if "contradiction" in classes:
         return "contradicted by the paper's own numbers"
     if "disagreement" in classes:
-        return "not reproduced by our reconstruction anywhere in its plausible box"
+        return "not reproduced anywhere in the plausible box of our reconstruction"
     if "FAILED" in classes or "inconclusive" in classes:
         if not shares:
             return "inconclusive"
@@ -638,7 +638,7 @@ def _conclusion_phrase(recs: list[dict]) -> str:
     part = " in part" if len(checkable) < len(recs) else ""
     bases = {r.get("basis", "printed") for r in checkable}
     if "reconstruction" in bases and shares:
-        return f"stands{part} (reproduced {box_phrase(min(shares))}{'' if min(shares) == 1 else ' at least'})"
+        return f"stands{part} ({box_phrase(min(shares))}{'' if min(shares) == 1 else ' at least'})"
     if bases == {"printed"}:
         return f"stands{part}, on the paper's own printed numbers (compared, not recomputed)"
     return f"stands{part} (recomputed from its equations)"
@@ -718,8 +718,8 @@ def bottom_line(records: list[dict], conclusions: list[dict] | None = None) -> l
             continue
         seen.add(cal["name"])
         where = "in none of the samples" if cal["share"] == 0 else f"in only {share_text(cal['share'])} of the samples"
-        sure += (f"; the fitted {cal['quantity']} is plausible {where}, so each row computed with it counts as "
-                 "reproduced only if it also holds with that constant kept inside its plausible range")
+        sure += (f"; the fitted {cal['quantity']} is plausible {where}, so the rows computed with it are also "
+                 "judged with it inside that range")
     if ev["unavailable"]:
         noun = "claim cannot" if ev["unavailable"] == 1 else "claims cannot"
         sure += f"; {ev['unavailable']} {noun} be checked (their inputs are not published)"
@@ -786,7 +786,7 @@ def verdict_html(records: list[dict], paper: str, title: str, diagnoses_href: st
         link = f' (<a href="{html.escape(diagnoses_href)}">diagnoses</a>' if diagnoses_href else " ("
         link += (f'{"; " if diagnoses_href else ""}<a class="mr-findings-report" '
                  f'href="../book/findings/{html.escape(paper)}.html">findings report</a>)')
-        body.append(f"<p class='mr-findings-head'>Findings{link}; each links to its row of the claims table:</p>")
+        body.append(f"<p class='mr-findings-head'>Findings{link}, each linked to its claims row:</p>")
         body.append('<ul class="mr-findings">')
         for n, r in enumerate(findings):
             if n == FINDINGS_SHOWN and len(findings) > FINDINGS_SHOWN + 1:
