@@ -166,6 +166,9 @@ def test_page_works_offline(server, browser, page_path, width):
     stretched = page.evaluate("""() => Array.from(document.querySelectorAll('article img')).filter(i => {
         const r = i.getBoundingClientRect(); if (!i.naturalWidth || !r.width || !r.height) return false;
         return Math.abs((r.width / r.height) / (i.naturalWidth / i.naturalHeight) - 1) > 0.02; }).length""")
+    # on a phone a figure keeps a legible width (its box scrolls sideways) instead of shrinking its text to 4 px
+    shrunk = page.evaluate("""() => window.innerWidth >= 600 ? 0 : Array.from(document.querySelectorAll(
+        'article figure img')).filter(i => i.naturalWidth >= 1000 && i.getBoundingClientRect().width < 540).length""")
     # the scoreboard's table fits its box at 1280 px without scrolling (every column seen at once)
     scoreboard_cut = page.evaluate("""() => { const t = document.querySelector('table.mr-scoreboard-table');
         if (!t || window.innerWidth < 1000) return 0;
@@ -198,6 +201,7 @@ def test_page_works_offline(server, browser, page_path, width):
     assert cut_findings == 0, f"{page_path} at {px} px: {cut_findings} finding lines are cut"
     assert overlapping == 0, f"{page_path} at {px} px: {overlapping} claims-table cells spill into the next"
     assert unfit_tables == 0, f"{page_path} at {px} px: {unfit_tables} tables neither fit nor scroll in their box"
+    assert shrunk == 0, f"{page_path} at {px} px: {shrunk} figures shrunk below a legible width"
     assert stretched == 0, f"{page_path} at {px} px: {stretched} images shown out of their aspect ratio"
     assert scoreboard_cut <= 1, f"{page_path} at {px} px: the scoreboard table is {scoreboard_cut} px wider than its box"
     hit = E_NOTATION.search(prose + "\n" + cells)
