@@ -882,43 +882,7 @@ def design_prefilter(plants, G, upper, lower, omega, *, structure: str = "second
     T = np.abs(_closed_loops(plants, G, w))
     lo_req = db(magnitude_spec("lower", lower, w, given_omega=w0 if np.ndim(lower) == 1 else None)) - db(T.min(1))
     hi_req = db(magnitude_spec("upper", upper, w, given_omega=w0 if np.ndim(upper) == 1 else None)) - db(T.max(1))
-    lw = np.log10(w)
-    box = (lw.min() - 2.0, lw.max() + 2.0)
-    if structure == "first-order":
-        def fmag(p):  # p (..., 1): log10 a
-            a = 10.0 ** p[..., :1]
-            return db(a / np.sqrt(a * a + w * w))
-        grid_pts = np.linspace(*box, 801)[:, None]
-        bounds_box = [box]
-    elif structure == "second-order":
-        def fmag(p):  # log10 wn, zeta
-            wn, z = 10.0 ** p[..., :1], p[..., 1:2]
-            return db(wn * wn / np.sqrt((wn * wn - w * w) ** 2 + (2 * z * wn * w) ** 2))
-        g1, g2 = np.meshgrid(np.linspace(*box, 161), np.linspace(0.2, 3.0, 57), indexing="ij")
-        grid_pts = np.column_stack([g1.ravel(), g2.ravel()])
-        bounds_box = [box, (0.2, 3.0)]
-    else:
-        raise ValueError(f"structure must be 'first-order' or 'second-order', got {structure!r}")
-
-    def margins(p):
-        f = fmag(np.asarray(p, float))
-        return np.minimum(f - lo_req, hi_req - f)
-
-    score = margins(grid_pts).min(axis=-1)
-    p0 = grid_pts[int(np.argmax(score))]
-    res = optimize.minimize(lambda p: -float(margins(p[None])[0].min()), p0, method="Nelder-Mead",
-                            bounds=bounds_box, options={"xatol": 1e-10, "fatol": 1e-12, "maxiter": 4000})
-    p = res.x if -res.fun >= score.max() else p0
-    m = margins(p[None])[0]
-    if structure == "first-order":
-        a = 10.0 ** p[0]
-        F, params = control.tf([a], [1.0, a]), {"a": float(a)}
-    else:
-        wn, z = 10.0 ** p[0], float(p[1])
-        F, params = control.tf([wn * wn], [1.0, 2 * z * wn, wn * wn]), {"omega_n": float(wn), "zeta": z}
-    tol = float(nonnegative("tol_db", tol_db))
-    return PrefilterDesign(F=F, structure=structure, params=params, omega=w, margins=m,
-                           success=bool(m.min() >= -tol))
+    return _fit_prefilter(w, lo_req, hi_req, structure, float(nonnegative("tol_db", tol_db)), widest=False)
 
 
 def _spec_closed_loops(plants, G, sp, w: np.ndarray) -> np.ndarray:
@@ -1021,20 +985,27 @@ def shape_prefilter(plants, G, specs, omega, *, structure: str = "first-order", 
             X = _spec_closed_loops(plants, G, sp, x)
             n_p = X.shape[1]
             hi_req[on] = np.minimum(hi_req[on], np.nanmin(sp.plant_limits_db(x, n_p) - X, axis=1))
-    tracking = bool(np.any(np.isfinite(lo_req)))
+    return _fit_prefilter(w, lo_req, hi_req, structure, tol, widest=not np.any(np.isfinite(lo_req)))
+
+
+def _fit_prefilter(w, lo_req, hi_req, structure, tol, *, widest):
+    """The first- or second-order prefilter whose |F| [dB] lies in [lo_req, hi_req] at ``w``: the best worst margin,
+    or (``widest``, when a grid point meets every limit) the widest bandwidth that does, refined by bisection."""
     lw = np.log10(w)
     box = (lw.min() - 2.0, lw.max() + 2.0)
     if structure == "first-order":
         grid_pts = np.linspace(*box, 801)[:, None]
+        bounds_box = [box]
 
-        def fmag(p):
+        def fmag(p):  # p (..., 1): log10 a
             a = 10.0 ** p[..., :1]
             return db(a / np.sqrt(a * a + w * w))
     elif structure == "second-order":
         g1, g2 = np.meshgrid(np.linspace(*box, 161), np.linspace(0.2, 3.0, 57), indexing="ij")
         grid_pts = np.column_stack([g1.ravel(), g2.ravel()])
+        bounds_box = [box, (0.2, 3.0)]
 
-        def fmag(p):
+        def fmag(p):  # log10 wn, zeta
             wn, z = 10.0 ** p[..., :1], p[..., 1:2]
             return db(wn * wn / np.sqrt((wn * wn - w * w) ** 2 + (2 * z * wn * w) ** 2))
     else:
@@ -1045,11 +1016,10 @@ def shape_prefilter(plants, G, specs, omega, *, structure: str = "first-order", 
         return np.minimum(f - lo_req, hi_req - f)
 
     score = margins(grid_pts).min(axis=-1)
-    if tracking or not np.any(score >= 0):  # the best worst margin
+    if not widest or not np.any(score >= 0):  # the best worst margin
         p = grid_pts[int(np.argmax(score))]
         res = optimize.minimize(lambda q: -float(margins(q[None])[0].min()), p, method="Nelder-Mead",
-                                bounds=[box] if structure == "first-order" else [box, (0.2, 3.0)],
-                                options={"xatol": 1e-10, "fatol": 1e-12, "maxiter": 4000})
+                                bounds=bounds_box, options={"xatol": 1e-10, "fatol": 1e-12, "maxiter": 4000})
         p = res.x if -res.fun >= score.max() else p
     else:  # the widest bandwidth that meets every limit, refined by bisection on the corner between grid points
         ok = np.flatnonzero(score >= 0)
