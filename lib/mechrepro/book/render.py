@@ -371,9 +371,10 @@ def claims_table_html(records: list[dict], paper: str) -> str:
         share = (f"<br><span class='mr-share'>{share_text(rec['share'])} of box</span>"
                  if rec.get("share") is not None else "")
         rob = rec.get("robustness") or {}
+        box = ""
         if "range" in rob and not rec.get("calibration") and not _is_predicate(rec):  # the box, not one point
             lo, hi = (format_like(rec["published"], v) for v in rob.get("reading_range", rob["range"]))
-            ours += f"\n(box: {lo} to {hi})"
+            box = f"<br>(box: {html.escape(lo)} to {html.escape(hi)})"
         out.append(
             f'<tr id="{claim_anchor(paper, rec["id"])}" class="mr-row mr-ev-{ev}">'
             f'<td class="mr-id" data-label="id"><a href="#{claim_anchor(paper, rec["id"])}">'
@@ -381,7 +382,7 @@ def claims_table_html(records: list[dict], paper: str) -> str:
             f'<td class="mr-q" data-label="quantity"><details><summary>{symbols_html(rec["quantity"])}'
             f'</summary>{"".join(details)}</details></td>'
             f'<td class="mr-num" data-label="printed">{html.escape(pretty_printed(rec["published"]))}{unit_txt}</td>'
-            f'<td class="mr-num" data-label="ours">{html.escape(ours).replace(chr(10), "<br>")}</td>'
+            f'<td class="mr-num" data-label="ours">{html.escape(ours)}{box}</td>'
             f'<td data-label="status">{_badge(ev)}{share}</td>'
             f"<td class='mr-basis' data-label='basis'>{_BASIS_SHORT.get(rec.get('basis', ''), '')}</td></tr>"
         )
@@ -796,9 +797,8 @@ def verdict_html(records: list[dict], paper: str, title: str, diagnoses_href: st
             why = f"FAILED: {r.get('reason', '')}" if ev == "FAILED" else first_sentence(r.get("note", ""))
             extra = ""
             rob = r.get("robustness") or {}
-            if r.get("calibration"):  # the comparison names the fit and its plausible range: the verdict's basis
-                pass
-            elif "range" in rob:  # in the reading the verdict is judged in, where readings split the box
+            # a calibration target's comparison names the fit and its plausible range (the verdict's basis)
+            if "range" in rob and not r.get("calibration"):  # in the reading that decides, where readings split
                 lo, hi = (format_like(r["published"], v) for v in rob.get("reading_range", rob["range"]))
                 extra = f" (swept {lo} to {hi}{_unit_text(r)})"
             if r.get("share") is not None and not r.get("calibration"):
